@@ -125,3 +125,63 @@ fn static_state_stays_static_at_speed() {
         "wheel loads drifted by {worst:e} of the static load"
     );
 }
+
+/// `Wagon::accelerations` solves (M − ∂Q/∂ẍ − h·C)·a = Q(x, v, ẍ = 0), C the implicit part of
+/// ∂Q/∂ẋ (src/wagon/implicit.rs). Checked against the force function itself, not the matrix:
+/// - h = 0: the wedge reactions are affine in ẍ, so M·a = Q(x, v, a) holds to rounding on all
+///   66 DOF (the inertia terms are exact);
+/// - h > 0: a must solve M·a = Q(x, v + h·a, a) up to the linearisation's Taylor remainder,
+///   O(h²). Two parts are linearised on purpose and kept out: the car body's side of the
+///   centre-bowl friction is explicit (its velocity is not advanced and its rows are left out),
+///   and C is evaluated at ẍ = 0, so the wedge's bilinear inertia–friction term
+///   (∂²Q/∂μ∂ẍ)·ẍ·μ′·ΔV is dropped — an O(h·|ẍ|²) residual, ~6 % of h·C·a at the large
+///   accelerations of this test state (≈ m_w·|ẍ|/(P0 + m_w·g) of it, < 1 % at the ~1 g of a
+///   passage). The wedges are therefore given 1 g of mass for this part.
+#[test]
+fn implicit_accelerations_solve_the_linearised_equations() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/sun_cole_2006_wagon.toml");
+    let mut light_wedges = WagonParams::load(Path::new(path)).unwrap();
+    light_wedges.wedge.as_mut().unwrap().mass_kg = 1e-3;
+    let speed = 3.35;
+    // Relative sliding speeds of a few mm/s: inside the 6 mm/s friction band of most faces.
+    let v: [f64; N_DOF] = std::array::from_fn(|i| 1e-3 * ((i % 7) as f64 - 3.0));
+    let car_body = 6 * layout::CAR_BODY;
+    let residual = |w: &Wagon, h: f64| {
+        let st = w.static_on_rigid_rails().unwrap();
+        let mut a = [0.0; N_DOF];
+        w.accelerations(&st.x, &v, &st.wheel_loads_n, speed, None, h, &mut a, None);
+        let rows: Vec<usize> = (0..N_DOF)
+            .filter(|i| h == 0.0 || !(car_body..car_body + 6).contains(i))
+            .collect();
+        let mut v_new = v;
+        for &i in &rows {
+            v_new[i] += h * a[i];
+        }
+        let mut q = [0.0; N_DOF];
+        w.forces(&st.x, &v_new, &a, &st.wheel_loads_n, speed, &mut q, None);
+        let mut q_old = [0.0; N_DOF];
+        w.forces(&st.x, &v, &a, &st.wheel_loads_n, speed, &mut q_old, None);
+        let norm =
+            |f: &dyn Fn(usize) -> f64| rows.iter().map(|&i| f(i).powi(2)).sum::<f64>().sqrt();
+        (
+            norm(&|i| w.mass_diag()[i] * a[i] - q[i]),
+            norm(&|i| q[i] - q_old[i]),
+            norm(&|i| q[i]),
+        )
+    };
+    let (r0, _, q0) = residual(&wagon(), 0.0);
+    // Direct 6×6 block solves of well-conditioned blocks: rounding only.
+    assert!(r0 < 1e-10 * q0, "h = 0: residual {r0} N vs |Q| {q0} N");
+    let light = Wagon::new(&light_wedges).unwrap();
+    let (r1, _, _) = residual(&light, 2.5e-7);
+    let (r2, lin2, _) = residual(&light, 1.25e-7);
+    // h·C·a is a few kN here (large accelerations of an arbitrary state); what is left is the
+    // Taylor remainder: a fraction of it that shrinks by 4 when h halves (3.2 leaves room for
+    // the third-order term and the band edges of the regularised law).
+    assert!(
+        lin2 > 100.0,
+        "the friction must be inside its band: h·C·a = {lin2} N"
+    );
+    assert!(r2 < 0.2 * lin2, "residual {r2} N vs implicit term {lin2} N");
+    assert!(r1 / r2 > 3.2, "order: residual {r1} N at h, {r2} N at h/2");
+}

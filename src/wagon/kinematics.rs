@@ -14,7 +14,7 @@
 //! ~1e-2 rad; wheelset spin is not a DOF (φy is the deviation from nominal rolling).
 
 use crate::wagon::layout::N_BODIES;
-use nalgebra::{Matrix3, Rotation3, SMatrix, Vector3};
+use nalgebra::{Matrix3, SMatrix, Vector3};
 
 /// Pose of one body at one evaluation: translation, rotation, angular-rate map, and the
 /// generalised velocity and acceleration.
@@ -31,17 +31,28 @@ pub struct Pose {
 
 impl Pose {
     fn new(q: &[f64], qd: &[f64], qdd: &[f64]) -> Self {
-        let rot = Rotation3::from_euler_angles(q[3], q[4], q[5]);
-        let rz = Rotation3::from_euler_angles(0.0, 0.0, q[5]);
-        let ry = Rotation3::from_euler_angles(0.0, q[4], 0.0);
-        let ex = (rz * ry) * Vector3::x();
-        let ey = rz * Vector3::y();
-        let g = Matrix3::from_columns(&[ex, ey, Vector3::z()]);
+        // R = Rz(φz)·Ry(φy)·Rx(φx) written out (one sine and cosine per angle); G's columns
+        // are Rz·Ry·x̂ (R's first column) and Rz·ŷ.
+        let (sx, cx) = q[3].sin_cos();
+        let (sy, cy) = q[4].sin_cos();
+        let (sz, cz) = q[5].sin_cos();
+        let r = Matrix3::new(
+            cz * cy,
+            cz * sy * sx - sz * cx,
+            cz * sy * cx + sz * sx,
+            sz * cy,
+            sz * sy * sx + cz * cx,
+            sz * sy * cx - cz * sx,
+            -sy,
+            cy * sx,
+            cy * cx,
+        );
+        let g = Matrix3::new(cz * cy, -sz, 0.0, sz * cy, cz, 0.0, -sy, 0.0, 1.0);
         let rates = Vector3::new(qd[3], qd[4], qd[5]);
         let rate_acc = Vector3::new(qdd[3], qdd[4], qdd[5]);
         Self {
             t: Vector3::new(q[0], q[1], q[2]),
-            r: *rot.matrix(),
+            r,
             g,
             vel: Vector3::new(qd[0], qd[1], qd[2]),
             omega: g * rates,
@@ -122,6 +133,35 @@ impl Kinematics {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The written-out rotation is nalgebra's z-y-x Tait–Bryan rotation, and G maps the Euler
+    /// rates to the angular velocity (checked against R's derivative: [ω]× = Ṙ·Rᵀ).
+    #[test]
+    fn pose_rotation_and_rate_map_match_nalgebra() {
+        let q = [0.0, 0.0, 0.0, 0.4, -0.7, 1.1];
+        let qd = [0.0, 0.0, 0.0, 0.3, 0.5, -0.2];
+        let pose = Pose::new(&q, &qd, &[0.0; 6]);
+        let reference = nalgebra::Rotation3::from_euler_angles(q[3], q[4], q[5]);
+        // Same trigonometric products in another order: rounding only.
+        assert!((pose.r - reference.matrix()).norm() < 1e-14);
+        let h = 1e-6;
+        let rot = |t: f64| {
+            *nalgebra::Rotation3::from_euler_angles(
+                q[3] + t * qd[3],
+                q[4] + t * qd[4],
+                q[5] + t * qd[5],
+            )
+            .matrix()
+        };
+        let w = (rot(h) - rot(-h)) / (2.0 * h) * reference.matrix().transpose();
+        let omega = Vector3::new(w[(2, 1)], w[(0, 2)], w[(1, 0)]);
+        // Central difference: O(h²) truncation, ~1e-10 rounding on rates of order 1 rad/s.
+        assert!(
+            (omega - pose.omega).norm() < 1e-8,
+            "{omega} vs {}",
+            pose.omega
+        );
+    }
 
     /// The generalised force of `apply` must equal the virtual work: dW = F·dd for a small
     /// change of the generalised coordinates (checked by central differences at a large

@@ -25,6 +25,7 @@
 //! rails.
 
 pub mod bodies;
+pub mod bogie_block;
 pub mod elements;
 pub mod energy;
 pub mod friction;

@@ -10,11 +10,12 @@
 //!   input, see `friction`), so the friction always opposes the sliding and vanishes with N.
 
 use super::Link;
+use crate::wagon::bogie_block::Vec6;
 use crate::wagon::friction::Friction;
 use crate::wagon::kinematics::Kinematics;
 use crate::wagon::layout;
 use crate::wagon::params::WagonParams;
-use nalgebra::{SMatrix, Vector3};
+use nalgebra::Vector3;
 
 #[derive(Debug, Clone)]
 pub struct CentreBowlContact {
@@ -40,19 +41,32 @@ impl CentreBowlContact {
         f
     }
 
-    /// ∂Q_bolster/∂ẋ_bolster of the contact's friction (6×6): −μ'(V)·N·(J_xᵀJ_x + J_yᵀJ_y) with
-    /// J the bolster's point Jacobian. Only the bolster side: the car body is 130 times heavier,
-    /// so its side of the friction stays explicit.
-    pub fn bolster_damping(&self, k: &Kinematics) -> SMatrix<f64, 6, 6> {
+    /// ∂Q_bolster/∂ẋ_bolster of the contact's friction, −μ'(V)·N·(J_xᵀJ_x + J_yᵀJ_y) with J
+    /// the bolster's point Jacobian, as outer products u·wᵀ passed to `add` (none while the
+    /// contact is open or its friction saturated). Only the bolster side: the car body is 130
+    /// times heavier, so its side of the friction stays explicit.
+    pub fn bolster_damping(&self, k: &Kinematics, mut add: impl FnMut(&Vec6, &Vec6)) {
         let partner = self.link.partner.expect("centre bowl has a bolster");
         let d = self.link.relative_displacement(k);
-        let v = self.link.relative_velocity(k);
         let normal = self.vertical_stiffness_n_per_m * (-d.z).max(0.0);
+        if normal == 0.0 {
+            return;
+        }
+        let v = self.link.relative_velocity(k);
+        let slopes = [
+            self.friction.slope_per_m_s(v.x),
+            self.friction.slope_per_m_s(v.y),
+        ];
+        if slopes == [0.0, 0.0] {
+            return;
+        }
         let j = k.point_jacobian(partner, &self.link.point);
-        let (jx, jy) = (j.row(0), j.row(1));
-        -(normal
-            * (self.friction.slope_per_m_s(v.x) * jx.transpose() * jx
-                + self.friction.slope_per_m_s(v.y) * jy.transpose() * jy))
+        for (row, slope) in slopes.into_iter().enumerate() {
+            if slope != 0.0 {
+                let jr = j.row(row).transpose();
+                add(&(jr * (-normal * slope)), &jr);
+            }
+        }
     }
 
     /// Elastic energy of the three springs.

@@ -12,8 +12,9 @@ pub mod tangential_contact;
 pub mod viscous_damper;
 pub mod wedge;
 
+use crate::wagon::bogie_block::Vec12;
 use crate::wagon::kinematics::Kinematics;
-use nalgebra::{SMatrix, Vector3};
+use nalgebra::Vector3;
 
 /// Where an element acts: `body` relative to `partner` (None = the reference frame moving at
 /// the nominal speed, or the rail), at a point given in design (world) coordinates.
@@ -79,17 +80,29 @@ impl LinearSpringDamper {
         f
     }
 
-    /// ∂Q/∂ẋ of the damper over (body DOF, partner DOF): −J_relᵀ·C·J_rel with
-    /// J_rel = [J_body, −J_partner] (12×12; the partner half is zero without a partner).
-    pub fn damping_coupling(&self, k: &Kinematics) -> SMatrix<f64, 12, 12> {
-        let mut j = SMatrix::<f64, 3, 12>::zeros();
-        j.fixed_view_mut::<3, 6>(0, 0)
-            .copy_from(&k.point_jacobian(self.link.body, &self.link.point));
-        if let Some(p) = self.link.partner {
-            j.fixed_view_mut::<3, 6>(0, 6)
-                .copy_from(&(-k.point_jacobian(p, &self.link.point)));
+    /// ∂Q/∂ẋ of the damper over (body DOF, partner DOF), −J_relᵀ·C·J_rel with
+    /// J_rel = [J_body, −J_partner] (the partner half is zero without a partner), as three
+    /// outer products u·wᵀ passed to `add`: u = −c_i·j_i, w = j_i for each row j_i of J_rel.
+    pub fn damping_coupling(&self, k: &Kinematics, mut add: impl FnMut(&Vec12, &Vec12)) {
+        let jb = k.point_jacobian(self.link.body, &self.link.point);
+        let jp = self
+            .link
+            .partner
+            .map(|p| k.point_jacobian(p, &self.link.point));
+        for i in 0..3 {
+            let c = self.damping_n_s_per_m[i];
+            if c == 0.0 {
+                continue;
+            }
+            let mut j = Vec12::zeros();
+            for col in 0..6 {
+                j[col] = jb[(i, col)];
+                if let Some(jp) = &jp {
+                    j[6 + col] = -jp[(i, col)];
+                }
+            }
+            add(&(j * -c), &j);
         }
-        -(j.transpose() * SMatrix::<f64, 3, 3>::from_diagonal(&self.damping_n_s_per_m) * j)
     }
 
     /// Elastic energy ½·Δᵀ·K·Δ.

@@ -19,10 +19,11 @@
 //!   R = (3C_H/(4E*))², and a = √(R·δ0), δ0 = (F0/C_H)^{2/3}.
 
 use super::Link;
+use crate::wagon::bogie_block::Vec6;
 use crate::wagon::kinematics::Kinematics;
 use crate::wagon::layout;
 use crate::wagon::params::WheelRailParams;
-use nalgebra::{SMatrix, Vector3};
+use nalgebra::Vector3;
 
 #[derive(Debug, Clone)]
 pub struct TangentialContact {
@@ -58,15 +59,23 @@ impl TangentialContact {
         [f.x, f.y]
     }
 
-    /// ∂Q/∂ẋ of the creep forces on the wheelset's six DOF at speed V > 0:
-    /// −J_cᵀ·diag(f11/V, f22/V, 0)·J_c (zero when parked: the patch is a spring).
-    pub fn damping_coupling(&self, k: &Kinematics, speed_m_s: f64) -> SMatrix<f64, 6, 6> {
+    /// ∂Q/∂ẋ of the creep forces on the wheelset's six DOF at speed V > 0,
+    /// −J_cᵀ·diag(f11/V, f22/V, 0)·J_c, as two outer products u·wᵀ passed to `add` (none when
+    /// parked: the patch is a spring).
+    pub fn damping_coupling(
+        &self,
+        k: &Kinematics,
+        speed_m_s: f64,
+        mut add: impl FnMut(&Vec6, &Vec6),
+    ) {
         if speed_m_s <= 0.0 {
-            return SMatrix::zeros();
+            return;
         }
         let j = k.point_jacobian(self.link.body, &self.link.point);
-        let c = Vector3::new(self.f11_n / speed_m_s, self.f22_n / speed_m_s, 0.0);
-        -(j.transpose() * SMatrix::<f64, 3, 3>::from_diagonal(&c) * j)
+        for (row, coefficient) in [self.f11_n, self.f22_n].into_iter().enumerate() {
+            let jr = j.row(row).transpose();
+            add(&(jr * (-coefficient / speed_m_s)), &jr);
+        }
     }
 
     /// Elastic energy of the stuck patch (parked only; creep forces store none).

@@ -42,7 +42,7 @@
 //! The reactions on bolster and sideframe are affine in the body accelerations (for given
 //! positions and velocities). Evaluated with the previous step's accelerations this explicit
 //! lag is unstable: on bolster yaw the four wedges add up to half the bolster's inertia, and
-//! more when both faces slide. So [`Wedge::inertia_and_damping_coupling`] gives ∂Q/∂ẍ and
+//! more when both faces slide. So [`Wedge::implicit_coupling`] gives ∂Q/∂ẍ and
 //! `Wagon::accelerations` solves (M − ∂Q/∂ẍ)·ẍ = Q(ẍ = 0) per bogie (18 DOF): the wedge's
 //! inertia is treated implicitly, as a kinematically constrained mass. Statics pass ẍ = 0.
 //!
@@ -54,11 +54,12 @@
 //! parallelogram of that height (×4 per bogie) about the nest stiffness line.
 
 use super::Link;
+use crate::wagon::bogie_block::Vec12;
 use crate::wagon::friction::Friction;
 use crate::wagon::kinematics::Kinematics;
 use crate::wagon::layout::{self, side_sign};
 use crate::wagon::params::WedgeParams;
-use nalgebra::{SMatrix, SVector, Vector3};
+use nalgebra::Vector3;
 
 /// One wedge's forces and sliding speeds, for output.
 #[derive(Debug, Clone, Copy, Default, serde::Serialize)]
@@ -190,117 +191,89 @@ impl Wedge {
         }
     }
 
-    /// ∂Q/∂ẋ of this wedge's reactions (12×12 over bolster DOF, sideframe DOF): the velocity
-    /// enters only through μ1(V_r) and μ2(V_2), so
-    /// ∂Q/∂ẋ = (∂Q/∂μ1)·μ1'·∂V_r/∂ẋ + (∂Q/∂μ2)·μ2'·∂V_2/∂ẋ, with ∂Q/∂μ by a central difference
-    /// of eq. 2 (smooth in μ) and ∂V/∂ẋ from the point Jacobians. Zero when both faces slide
-    /// faster than ε (saturated friction does not depend on the speed).
-    fn damping_coupling_of(
-        &self,
-        m: &WedgeMotion,
-        jb: &SMatrix<f64, 3, 6>,
-        js: &SMatrix<f64, 3, 6>,
-    ) -> SMatrix<f64, 12, 12> {
-        let slope1 = self.friction_face1.slope_per_m_s(m.v_r);
-        let slope2 = self.friction_face2.slope_per_m_s(m.v_2);
-        if slope1 == 0.0 && slope2 == 0.0 {
-            return SMatrix::zeros();
-        }
+    /// The wedge's part of the linearly implicit matrix, ∂Q/∂ẍ + h·∂Q/∂ẋ over (bolster DOF,
+    /// sideframe DOF), as a sum of at most five outer products u·wᵀ (each passed to `add`):
+    ///
+    /// - inertia, exact: the reactions are affine in the wedge acceleration a_w = J_w·ẍ, with
+    ///   J_w from the point Jacobians at P (a_wx: bolster x; a_wy: sideframe y;
+    ///   a_wz: sideframe z + (s/tan α)·(bolster x − sideframe x)). From eq. 2,
+    ///   ∂N2/∂a_w = (μ1·s·m_w, 0, m_w)/D and ∂N1/∂a_w = (s·m_w, 0, 0) + (cos α + μ2·sin α)·∂N2/∂a_w;
+    ///   the bolster reaction (−s·N1, 0, μ1·N1) and the sideframe reaction
+    ///   (s·c2·N2, −m_w·a_wy, −(sin α − μ2·cos α)·N2 + P), c2 = cos α + μ2·sin α, give three
+    ///   terms: J_bᵀ(−s, 0, μ1) ⊗ ∂N1/∂a_w·J_w, J_sᵀ(s·c2, 0, −(sin α − μ2 cos α)) ⊗ ∂N2/∂a_w·J_w
+    ///   and J_sᵀ(0, −m_w, 0) ⊗ (row y of J_w);
+    /// - friction damping (h > 0): the velocity enters only through μ1(V_r) and μ2(V_2), so
+    ///   ∂Q/∂ẋ = Σ_faces (∂Q/∂μ)·μ′·∂V/∂ẋ, with ∂Q/∂μ by a central difference of eq. 2 (smooth in
+    ///   μ) and ∂V/∂ẋ from the point Jacobians; no term for a face sliding faster than ε
+    ///   (saturated friction does not depend on the speed).
+    pub fn implicit_coupling(&self, k: &Kinematics, h: f64, mut add: impl FnMut(&Vec12, &Vec12)) {
+        let sf = self.link.partner.expect("wedge has a sideframe");
+        let m = self.motion(k);
+        let jb = k.point_jacobian(self.link.body, &self.link.point);
+        let js = k.point_jacobian(sf, &self.link.point);
+        let (s, mw) = (self.s, self.mass_kg);
         let mu1 = self.friction_face1.effective_coefficient(m.v_r);
         let mu2 = self.friction_face2.effective_coefficient(m.v_2);
+        // Generalised force over (bolster, sideframe) of point forces on each.
         let generalised = |on_b: Vector3<f64>, on_s: Vector3<f64>| {
-            let mut q = SVector::<f64, 12>::zeros();
+            let mut q = Vec12::zeros();
             q.fixed_rows_mut::<6>(0).copy_from(&(jb.transpose() * on_b));
             q.fixed_rows_mut::<6>(6).copy_from(&(js.transpose() * on_s));
             q
         };
-        let dq_dmu = |d1: f64, d2: f64| {
-            let h = 1e-6;
-            let (_, _, _, bp, sp) = self.solve(m, mu1 + h * d1, mu2 + h * d2);
-            let (_, _, _, bm, sm) = self.solve(m, mu1 - h * d1, mu2 - h * d2);
-            (generalised(bp, sp) - generalised(bm, sm)) / (2.0 * h)
-        };
-        let c = self.s / self.tan_a;
-        let mut dvr = SMatrix::<f64, 1, 12>::zeros();
-        let mut dv2 = SMatrix::<f64, 1, 12>::zeros();
-        for col in 0..6 {
-            dvr[col] = c * jb[(0, col)] - jb[(2, col)];
-            dvr[6 + col] = js[(2, col)] - c * js[(0, col)];
-            dv2[col] = self.s / self.sin_a * jb[(0, col)];
-            dv2[6 + col] = -self.s / self.sin_a * js[(0, col)];
-        }
-        let mut out = SMatrix::<f64, 12, 12>::zeros();
-        if slope1 != 0.0 {
-            out += dq_dmu(1.0, 0.0) * (dvr * slope1);
-        }
-        if slope2 != 0.0 {
-            out += dq_dmu(0.0, 1.0) * (dv2 * slope2);
-        }
-        out
-    }
-
-    /// ∂Q/∂ẍ + h·∂Q/∂ẋ of this wedge (the two blocks the linearly implicit step subtracts from
-    /// the mass), sharing one evaluation of the wedge motion and point Jacobians.
-    pub fn inertia_and_damping_coupling(&self, k: &Kinematics, h: f64) -> SMatrix<f64, 12, 12> {
-        let (m, jb, js) = self.motion_and_jacobians(k);
-        let inertia = self.inertia_coupling_of(&m, &jb, &js);
-        if h > 0.0 {
-            inertia + self.damping_coupling_of(&m, &jb, &js) * h
-        } else {
-            inertia
-        }
-    }
-
-    fn motion_and_jacobians(
-        &self,
-        k: &Kinematics,
-    ) -> (WedgeMotion, SMatrix<f64, 3, 6>, SMatrix<f64, 3, 6>) {
-        let sf = self.link.partner.expect("wedge has a sideframe");
-        (
-            self.motion(k),
-            k.point_jacobian(self.link.body, &self.link.point),
-            k.point_jacobian(sf, &self.link.point),
-        )
-    }
-
-    /// ∂Q/∂ẍ of this wedge's reactions: a 12×12 block over (bolster DOF, sideframe DOF).
-    /// Exact: the reactions are affine in the wedge acceleration a_w = J_w·ẍ, with J_w from the
-    /// point Jacobians at P (a_wx: bolster x; a_wy: sideframe y;
-    /// a_wz: sideframe z + (s/tan α)·(bolster x − sideframe x)).
-    fn inertia_coupling_of(
-        &self,
-        m: &WedgeMotion,
-        jb: &SMatrix<f64, 3, 6>,
-        js: &SMatrix<f64, 3, 6>,
-    ) -> SMatrix<f64, 12, 12> {
-        let (s, mw) = (self.s, self.mass_kg);
-        // J_w: rows (x, y, z) of a_w, columns (bolster 6, sideframe 6).
-        let mut jw = SMatrix::<f64, 3, 12>::zeros();
+        // Rows of J_w (module doc) over (bolster, sideframe).
         let c = s / self.tan_a;
+        let mut jw = [Vec12::zeros(); 3];
         for col in 0..6 {
-            jw[(0, col)] = jb[(0, col)];
-            jw[(1, 6 + col)] = js[(1, col)];
-            jw[(2, 6 + col)] = js[(2, col)] - c * js[(0, col)];
-            jw[(2, col)] = c * jb[(0, col)];
+            jw[0][col] = jb[(0, col)];
+            jw[1][6 + col] = js[(1, col)];
+            jw[2][6 + col] = js[(2, col)] - c * js[(0, col)];
+            jw[2][col] = c * jb[(0, col)];
         }
-        let mu1 = self.friction_face1.effective_coefficient(m.v_r);
-        let mu2 = self.friction_face2.effective_coefficient(m.v_2);
         let c2 = self.cos_a + mu2 * self.sin_a;
         let d = self.sin_a - mu2 * self.cos_a - mu1 * c2;
-        // ∂N2/∂a_w and ∂N1/∂a_w (row vectors over a_w's x, y, z).
-        let dn2 = SMatrix::<f64, 1, 3>::new(mu1 * s * mw / d, 0.0, mw / d);
-        let dn1 = SMatrix::<f64, 1, 3>::new(s * mw, 0.0, 0.0) + dn2 * c2;
-        // Reactions: bolster f_b = (−s·N1, 0, μ1·N1); sideframe
-        // f_s = (s·c2·N2, −m_w·a_wy, −(sin α − μ2·cos α)·N2 + P).
-        let dfb = Vector3::new(-s, 0.0, mu1) * dn1;
-        let dfs = Vector3::new(s * c2, 0.0, -(self.sin_a - mu2 * self.cos_a)) * dn2
-            + Vector3::new(0.0, -mw, 0.0) * SMatrix::<f64, 1, 3>::new(0.0, 1.0, 0.0);
-        let mut h = SMatrix::<f64, 12, 3>::zeros();
-        h.fixed_view_mut::<6, 3>(0, 0)
-            .copy_from(&(jb.transpose() * dfb));
-        h.fixed_view_mut::<6, 3>(6, 0)
-            .copy_from(&(js.transpose() * dfs));
-        h * jw
+        let dn2_dw = jw[0] * (mu1 * s * mw / d) + jw[2] * (mw / d);
+        let dn1_dw = jw[0] * (s * mw) + dn2_dw * c2;
+        let zero = Vector3::zeros();
+        add(&generalised(Vector3::new(-s, 0.0, mu1), zero), &dn1_dw);
+        add(
+            &generalised(
+                zero,
+                Vector3::new(s * c2, 0.0, -(self.sin_a - mu2 * self.cos_a)),
+            ),
+            &dn2_dw,
+        );
+        add(&generalised(zero, Vector3::new(0.0, -mw, 0.0)), &jw[1]);
+        if h <= 0.0 {
+            return;
+        }
+        let slope1 = self.friction_face1.slope_per_m_s(m.v_r);
+        let slope2 = self.friction_face2.slope_per_m_s(m.v_2);
+        let dq_dmu = |d1: f64, d2: f64| {
+            let e = 1e-6;
+            let (_, _, _, bp, sp) = self.solve(&m, mu1 + e * d1, mu2 + e * d2);
+            let (_, _, _, bm, sm) = self.solve(&m, mu1 - e * d1, mu2 - e * d2);
+            generalised((bp - bm) / (2.0 * e), (sp - sm) / (2.0 * e))
+        };
+        if slope1 != 0.0 {
+            // ∂V_r/∂ẋ: V_r = ż_wedge − ż_bolster = (sideframe z + (s/tan α)·u̇) − bolster z.
+            let mut dvr = Vec12::zeros();
+            for col in 0..6 {
+                dvr[col] = c * jb[(0, col)] - jb[(2, col)];
+                dvr[6 + col] = js[(2, col)] - c * js[(0, col)];
+            }
+            add(&dq_dmu(1.0, 0.0), &(dvr * (h * slope1)));
+        }
+        if slope2 != 0.0 {
+            // ∂V_2/∂ẋ: V_2 = s·u̇/sin α.
+            let mut dv2 = Vec12::zeros();
+            let c = s / self.sin_a;
+            for col in 0..6 {
+                dv2[col] = c * jb[(0, col)];
+                dv2[6 + col] = -c * js[(0, col)];
+            }
+            add(&dq_dmu(0.0, 1.0), &(dv2 * (h * slope2)));
+        }
     }
 
     /// Wedge spring energy ½k_w(w0 + w)² (w0 = P0/k_w), wedge gravity potential m_w·g·z and
