@@ -145,6 +145,24 @@ impl TrackStepper {
     }
 }
 
+/// Whether the DOF groups starting at `starts` (n DOF each) hold zero displacement, velocity,
+/// acceleration (`state[0..3]`) and load (`state[3]`). Such a group of one field stays exactly
+/// zero through a step — every term of the Newmark update is a multiple of them, and the fields
+/// (vertical, lateral, torsion) are not coupled by the seats — so the kernels skip it: under
+/// vertical wheel loads alone the lateral and torsion fields are never excited.
+pub(super) fn quiescent(state: [&[f64]; 4], starts: &[usize], n: usize) -> bool {
+    // OR of the bit patterns without the sign bit (−0.0 counts as zero): no early exit, so the
+    // scan vectorises, and a denormal is not mistaken for zero.
+    starts.iter().all(|&s| {
+        state.iter().all(|v| {
+            v[s..s + n]
+                .iter()
+                .fold(0u64, |bits, x| bits | (x.to_bits() << 1))
+                == 0
+        })
+    })
+}
+
 /// Seat constants of one field, shared by the step kernels: the pad (or lumped) damper c1 and,
 /// for a two-layer track, the terms of the sleeper's elimination.
 #[derive(Debug, Clone, Copy)]

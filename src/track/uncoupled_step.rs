@@ -10,7 +10,7 @@
 //! ([`super::aliased_step`]) up to round-off; 001's n_m = 120 on 146 spacings takes this path.
 
 use super::model::TrackModel;
-use super::stepper::{NewmarkCoefficients, Seat, condensed_seat};
+use super::stepper::{NewmarkCoefficients, Seat, condensed_seat, quiescent};
 use super::supports::{CHI, PHI, PSI, SupportField, dof};
 
 /// Folded inverses of the bending pairs of one plane, per mode, and their (uniform) masses.
@@ -132,6 +132,14 @@ impl UncoupledStep {
                 let (fw, fr) = (&f[w..w + n], &f[r..r + n]);
                 let (i00, i01, i11) = (&k.inv00[..n], &k.inv01[..n], &k.inv11[..n]);
                 let c1 = k.seat.c1;
+                let state = [&*q, &*qd, &*qdd, f];
+                let at_rest = match k.seat.sleeper {
+                    None => quiescent(state, &[w, r], n),
+                    Some(s) => quiescent(state, &[w, r, s.first_dof + rail * n], n),
+                };
+                if at_rest {
+                    continue;
+                }
                 match k.seat.sleeper {
                     None => {
                         let [qw, qr] = disjoint(q, [w, r], n);
@@ -185,6 +193,9 @@ impl UncoupledStep {
         }
         for rail in 0..2 {
             let t = dof(n, 0, rail, PHI);
+            if quiescent([&*q, &*qd, &*qdd, f], &[t], n) {
+                continue;
+            }
             let (qt, qdt, qat, ft) = (
                 &mut q[t..t + n],
                 &mut qd[t..t + n],

@@ -62,6 +62,15 @@ impl Pose {
     }
 }
 
+/// One material point at one evaluation: its rotated arm R·r from the body's CG, its
+/// displacement from the design position and its velocity.
+#[derive(Debug, Clone, Copy)]
+pub struct PointMotion {
+    pub arm: Vector3<f64>,
+    pub displacement: Vector3<f64>,
+    pub velocity: Vector3<f64>,
+}
+
 /// Poses of all bodies plus the design CGs, for one force evaluation.
 #[derive(Debug, Clone)]
 pub struct Kinematics {
@@ -85,22 +94,11 @@ impl Kinematics {
         self.poses[body].r * (point - self.cg[body])
     }
 
-    /// Displacement of the material point of `body` designed at world position `point`.
-    pub fn displacement(&self, body: usize, point: &Vector3<f64>) -> Vector3<f64> {
+    /// Acceleration of the material point with rotated arm `arm` ([`PointMotion::arm`]),
+    /// first order (no centripetal term).
+    pub fn acceleration_at(&self, body: usize, arm: &Vector3<f64>) -> Vector3<f64> {
         let p = &self.poses[body];
-        p.t + self.arm(body, point) - (point - self.cg[body])
-    }
-
-    /// Velocity of that material point.
-    pub fn velocity(&self, body: usize, point: &Vector3<f64>) -> Vector3<f64> {
-        let p = &self.poses[body];
-        p.vel + p.omega.cross(&self.arm(body, point))
-    }
-
-    /// Acceleration of that material point, first order (no centripetal term).
-    pub fn acceleration(&self, body: usize, point: &Vector3<f64>) -> Vector3<f64> {
-        let p = &self.poses[body];
-        p.acc + p.alpha.cross(&self.arm(body, point))
+        p.acc + p.alpha.cross(arm)
     }
 
     /// Point Jacobian J (3×6): velocity of the material point = J·(u̇, v̇, ẇ, φ̇x, φ̇y, φ̇z) of
@@ -115,10 +113,29 @@ impl Kinematics {
         j
     }
 
+    /// Arm, displacement and velocity of the material point of `body` designed at `point`,
+    /// sharing one evaluation of the arm (what a force element needs to find its force and
+    /// then apply it with [`Self::apply_at`]).
+    pub fn point(&self, body: usize, point: &Vector3<f64>) -> PointMotion {
+        let p = &self.poses[body];
+        let design_arm = point - self.cg[body];
+        let arm = p.r * design_arm;
+        PointMotion {
+            arm,
+            displacement: p.t + arm - design_arm,
+            velocity: p.vel + p.omega.cross(&arm),
+        }
+    }
+
     /// Add the generalised forces of force `f` acting on `body` at the material point designed
     /// at `point`.
     pub fn apply(&self, out: &mut [f64], body: usize, point: &Vector3<f64>, f: &Vector3<f64>) {
-        let moment = self.arm(body, point).cross(f);
+        self.apply_at(out, body, &self.arm(body, point), f);
+    }
+
+    /// [`Self::apply`] with the point's rotated arm R·r already known ([`PointMotion::arm`]).
+    pub fn apply_at(&self, out: &mut [f64], body: usize, arm: &Vector3<f64>, f: &Vector3<f64>) {
+        let moment = arm.cross(f);
         let q = self.poses[body].g.transpose() * moment;
         let o = &mut out[6 * body..6 * body + 6];
         o[0] += f.x;
@@ -184,8 +201,12 @@ mod tests {
             let (mut xp, mut xm) = (x.clone(), x.clone());
             xp[i] += h;
             xm[i] -= h;
-            let dp = Kinematics::new(&cg, &xp, &zero, &zero).displacement(0, &point);
-            let dm = Kinematics::new(&cg, &xm, &zero, &zero).displacement(0, &point);
+            let dp = Kinematics::new(&cg, &xp, &zero, &zero)
+                .point(0, &point)
+                .displacement;
+            let dm = Kinematics::new(&cg, &xm, &zero, &zero)
+                .point(0, &point)
+                .displacement;
             let work = f.dot(&(dp - dm)) / (2.0 * h);
             // Central differences: O(h²) ≈ 1e-12 relative truncation plus rounding of
             // ~1e-10/h ≈ 1e-4 absolute on forces of order 100 N.
@@ -214,7 +235,7 @@ mod tests {
         let j = k.point_jacobian(0, &point);
         let qd = nalgebra::SVector::<f64, 6>::from_column_slice(&v[0..6]);
         // Both sides are the same algebra in a different order: rounding only.
-        assert!((j * qd - k.velocity(0, &point)).norm() < 1e-12);
+        assert!((j * qd - k.point(0, &point).velocity).norm() < 1e-12);
         let f = Vector3::new(3.0, -2.0, 5.0);
         let mut q = vec![0.0; 6 * N_BODIES];
         k.apply(&mut q, 0, &point, &f);
@@ -237,12 +258,18 @@ mod tests {
             .map(|i| [0.1, 0.0, 0.2, 0.7, -0.4, 0.9][i % 6])
             .collect();
         let zero = vec![0.0; 6 * N_BODIES];
-        let vel = Kinematics::new(&cg, &x, &v, &zero).velocity(0, &point);
+        let vel = Kinematics::new(&cg, &x, &v, &zero)
+            .point(0, &point)
+            .velocity;
         let h = 1e-6;
         let xp: Vec<f64> = x.iter().zip(&v).map(|(a, b)| a + h * b).collect();
         let xm: Vec<f64> = x.iter().zip(&v).map(|(a, b)| a - h * b).collect();
-        let d = (Kinematics::new(&cg, &xp, &zero, &zero).displacement(0, &point)
-            - Kinematics::new(&cg, &xm, &zero, &zero).displacement(0, &point))
+        let d = (Kinematics::new(&cg, &xp, &zero, &zero)
+            .point(0, &point)
+            .displacement
+            - Kinematics::new(&cg, &xm, &zero, &zero)
+                .point(0, &point)
+                .displacement)
             / (2.0 * h);
         // Same central-difference error budget as above, on velocities of order 1 m/s.
         assert!((d - vel).norm() < 1e-8, "{d} vs {vel}");

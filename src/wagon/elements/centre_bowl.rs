@@ -29,15 +29,15 @@ pub struct CentreBowlContact {
 impl CentreBowlContact {
     /// Apply the contact force; returns the force on the car body.
     pub fn apply(&self, k: &Kinematics, out: &mut [f64]) -> Vector3<f64> {
-        let d = self.link.relative_displacement(k);
-        let v = self.link.relative_velocity(k);
+        let m = self.link.motion(k);
+        let (d, v) = (m.displacement, m.velocity);
         let normal = self.vertical_stiffness_n_per_m * (-d.z).max(0.0);
         let f = Vector3::new(
             -self.longitudinal_stiffness_n_per_m * d.x + self.friction.force_n(normal, v.x),
             -self.lateral_stiffness_n_per_m * d.y + self.friction.force_n(normal, v.y),
             normal,
         );
-        self.link.apply(k, out, &f);
+        self.link.apply_with(k, &m, out, &f);
         f
     }
 
@@ -47,12 +47,12 @@ impl CentreBowlContact {
     /// times heavier, so its side of the friction stays explicit.
     pub fn bolster_damping(&self, k: &Kinematics, mut add: impl FnMut(&Vec6, &Vec6)) {
         let partner = self.link.partner.expect("centre bowl has a bolster");
-        let d = self.link.relative_displacement(k);
-        let normal = self.vertical_stiffness_n_per_m * (-d.z).max(0.0);
+        let m = self.link.motion(k);
+        let normal = self.vertical_stiffness_n_per_m * (-m.displacement.z).max(0.0);
         if normal == 0.0 {
             return;
         }
-        let v = self.link.relative_velocity(k);
+        let v = m.velocity;
         let slopes = [
             self.friction.slope_per_m_s(v.x),
             self.friction.slope_per_m_s(v.y),

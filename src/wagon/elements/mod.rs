@@ -34,31 +34,66 @@ impl Link {
         }
     }
 
+    /// Motion of `body`'s material point relative to `partner`'s, with both points' arms for
+    /// [`Self::apply_with`].
+    pub fn motion(&self, k: &Kinematics) -> RelativeMotion {
+        let b = k.point(self.body, &self.point);
+        match self.partner {
+            Some(p) => {
+                let q = k.point(p, &self.point);
+                RelativeMotion {
+                    displacement: b.displacement - q.displacement,
+                    velocity: b.velocity - q.velocity,
+                    body_arm: b.arm,
+                    partner_arm: q.arm,
+                }
+            }
+            None => RelativeMotion {
+                displacement: b.displacement,
+                velocity: b.velocity,
+                body_arm: b.arm,
+                partner_arm: Vector3::zeros(),
+            },
+        }
+    }
+
     /// Displacement of `body`'s material point relative to `partner`'s.
     pub fn relative_displacement(&self, k: &Kinematics) -> Vector3<f64> {
-        let d = k.displacement(self.body, &self.point);
-        match self.partner {
-            Some(p) => d - k.displacement(p, &self.point),
-            None => d,
-        }
+        self.motion(k).displacement
     }
 
     /// Velocity of `body`'s material point relative to `partner`'s.
     pub fn relative_velocity(&self, k: &Kinematics) -> Vector3<f64> {
-        let v = k.velocity(self.body, &self.point);
-        match self.partner {
-            Some(p) => v - k.velocity(p, &self.point),
-            None => v,
-        }
+        self.motion(k).velocity
     }
 
     /// Apply f to `body` and −f to `partner`.
     pub fn apply(&self, k: &Kinematics, out: &mut [f64], f: &Vector3<f64>) {
-        k.apply(out, self.body, &self.point, f);
+        self.apply_with(k, &self.motion(k), out, f);
+    }
+
+    /// [`Self::apply`] with the arms of an already evaluated [`Self::motion`].
+    pub fn apply_with(
+        &self,
+        k: &Kinematics,
+        m: &RelativeMotion,
+        out: &mut [f64],
+        f: &Vector3<f64>,
+    ) {
+        k.apply_at(out, self.body, &m.body_arm, f);
         if let Some(p) = self.partner {
-            k.apply(out, p, &self.point, &(-f));
+            k.apply_at(out, p, &m.partner_arm, &(-f));
         }
     }
+}
+
+/// A link's relative motion at one evaluation (body − partner), and the two points' arms.
+#[derive(Debug, Clone, Copy)]
+pub struct RelativeMotion {
+    pub displacement: Vector3<f64>,
+    pub velocity: Vector3<f64>,
+    body_arm: Vector3<f64>,
+    partner_arm: Vector3<f64>,
 }
 
 /// A linear spring–damper with diagonal stiffness and damping in x, y, z.
@@ -72,11 +107,10 @@ pub struct LinearSpringDamper {
 impl LinearSpringDamper {
     /// Force on `body`: f = −K·Δ − C·Δ̇ (applied, and returned for output).
     pub fn apply(&self, k: &Kinematics, out: &mut [f64]) -> Vector3<f64> {
-        let d = self.link.relative_displacement(k);
-        let v = self.link.relative_velocity(k);
-        let f =
-            -self.stiffness_n_per_m.component_mul(&d) - self.damping_n_s_per_m.component_mul(&v);
-        self.link.apply(k, out, &f);
+        let m = self.link.motion(k);
+        let f = -self.stiffness_n_per_m.component_mul(&m.displacement)
+            - self.damping_n_s_per_m.component_mul(&m.velocity);
+        self.link.apply_with(k, &m, out, &f);
         f
     }
 

@@ -39,8 +39,9 @@ pub struct TangentialContact {
 impl TangentialContact {
     /// Apply the tangential force at nominal speed `speed_m_s`; returns (F_x, F_y) on the wheel.
     pub fn apply(&self, k: &Kinematics, out: &mut [f64], speed_m_s: f64) -> [f64; 2] {
+        let m = self.link.motion(k);
         let f = if speed_m_s > 0.0 {
-            let v = self.link.relative_velocity(k);
+            let v = m.velocity;
             let yaw = yaw_angle(k, self.link.body);
             Vector3::new(
                 -self.f11_n * v.x / speed_m_s,
@@ -48,14 +49,14 @@ impl TangentialContact {
                 0.0,
             )
         } else {
-            let d = self.link.relative_displacement(k);
+            let d = m.displacement;
             Vector3::new(
                 -self.patch_stiffness_n_per_m * d.x,
                 -self.patch_stiffness_n_per_m * d.y,
                 0.0,
             )
         };
-        self.link.apply(k, out, &f);
+        self.link.apply_with(k, &m, out, &f);
         [f.x, f.y]
     }
 

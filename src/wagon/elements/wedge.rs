@@ -110,6 +110,9 @@ struct WedgeMotion {
     v_2: f64,
     /// Sideframe point displacement (z) at the wedge, for the potential energy.
     sideframe_z: f64,
+    /// Rotated arms of the wedge point on bolster and sideframe, for applying the reactions.
+    bolster_arm: Vector3<f64>,
+    sideframe_arm: Vector3<f64>,
 }
 
 impl Wedge {
@@ -119,10 +122,13 @@ impl Wedge {
             self.link.partner.expect("wedge has a sideframe"),
             &self.link.point,
         );
-        let (db, ds) = (k.displacement(b, p), k.displacement(sf, p));
-        let (vb, vs) = (k.velocity(b, p), k.velocity(sf, p));
-        let (ab, as_) = (k.acceleration(b, p), k.acceleration(sf, p));
-        let u = db.x - ds.x;
+        let (pb, ps) = (k.point(b, p), k.point(sf, p));
+        let (vb, vs) = (pb.velocity, ps.velocity);
+        let (ab, as_) = (
+            k.acceleration_at(b, &pb.arm),
+            k.acceleration_at(sf, &ps.arm),
+        );
+        let u = pb.displacement.x - ps.displacement.x;
         let ud = vb.x - vs.x;
         let udd = ab.x - as_.x;
         let wd = self.s * ud / self.tan_a;
@@ -133,7 +139,9 @@ impl Wedge {
             acc: Vector3::new(ab.x, as_.y, as_.z + self.s * udd / self.tan_a),
             v_r: vel.z - vb.z,
             v_2: self.s * ud / self.sin_a,
-            sideframe_z: ds.z,
+            sideframe_z: ps.displacement.z,
+            bolster_arm: pb.arm,
+            sideframe_arm: ps.arm,
         }
     }
 
@@ -177,8 +185,8 @@ impl Wedge {
         let mu2 = self.friction_face2.effective_coefficient(m.v_2);
         let (n1, n2, spring, on_bolster, on_sideframe) = self.solve(&m, mu1, mu2);
         let sf = self.link.partner.expect("wedge has a sideframe");
-        k.apply(out, self.link.body, &self.link.point, &on_bolster);
-        k.apply(out, sf, &self.link.point, &on_sideframe);
+        k.apply_at(out, self.link.body, &m.bolster_arm, &on_bolster);
+        k.apply_at(out, sf, &m.sideframe_arm, &on_sideframe);
         WedgeForces {
             n1_n: n1,
             n2_n: n2,
