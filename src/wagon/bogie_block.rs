@@ -10,7 +10,9 @@
 //! and the elements' contributions are low-rank: a wedge's is five outer products u·wᵀ, a
 //! damper's three. They are accumulated straight into the blocks (no 18×18 matrix is formed),
 //! and the solve eliminates the sideframes into the bolster's Schur complement
-//! B − Σ Ci·Si⁻¹·Di: three 6×6 factorisations instead of one 18×18.
+//! B − Σ Ci·Si⁻¹·Di: three 6×6 factorisations instead of one 18×18. The bogie blocks are in turn
+//! coupled to the car body through the centre bowls' friction; [`BogieMatrix::solve`] also
+//! returns the response to that coupling, for the car body's Schur complement.
 
 use nalgebra::{SMatrix, SVector};
 
@@ -60,9 +62,11 @@ impl BogieMatrix {
         );
     }
 
-    /// Solve A·x = r, r and x split as (bolster, left sideframe, right sideframe). `None` if a
-    /// block is singular (not physical: the blocks are masses plus positive terms).
-    pub fn solve(&self, r: &[Vec6; 3]) -> Option<[Vec6; 3]> {
+    /// Solve A·x = r and A·Y = [G; 0; 0], r and x split as (bolster, left sideframe, right
+    /// sideframe), G a 6×6 load on the bolster rows alone (the centre bowls' coupling to the
+    /// car body, [`crate::wagon::implicit`]). `None` if a block is singular (not physical: the
+    /// blocks are masses plus positive terms).
+    pub fn solve(&self, r: &[Vec6; 3], g: &Block6) -> Option<([Vec6; 3], [Block6; 3])> {
         let mut schur = self.bolster;
         let mut rhs_b = r[0];
         let mut eliminated = [SMatrix::<f64, 6, 7>::zeros(); 2];
@@ -85,13 +89,21 @@ impl BogieMatrix {
             }
             eliminated[side] = sol;
         }
-        let x_b = solve6(schur, rhs_b)?;
-        // xi = Si⁻¹·ri − Si⁻¹·Di·x_b.
-        let side = |i: usize| {
+        let mut rhs = SMatrix::<f64, 6, 7>::zeros();
+        rhs.set_column(0, &rhs_b);
+        rhs.fixed_columns_mut::<6>(1).copy_from(g);
+        let sol_b = solve6(schur, rhs)?;
+        let (x_b, y_b): (Vec6, Block6) = (
+            sol_b.column(0).into_owned(),
+            sol_b.fixed_columns::<6>(1).into_owned(),
+        );
+        // xi = Si⁻¹·ri − Si⁻¹·Di·x_b, Yi = −Si⁻¹·Di·Y_b.
+        let x_side = |i: usize| {
             let e = &eliminated[i];
             e.column(6) - e.fixed_columns::<6>(0) * x_b
         };
-        Some([x_b, side(0), side(1)])
+        let y_side = |i: usize| -(eliminated[i].fixed_columns::<6>(0) * y_b);
+        Some(([x_b, x_side(0), x_side(1)], [y_b, y_side(0), y_side(1)]))
     }
 }
 
@@ -184,11 +196,20 @@ mod tests {
         let r = SVector::<f64, 18>::from_fn(|i, _| (i as f64).sin());
         let reference = full.lu().solve(&r).unwrap();
         let parts = [0, 1, 2].map(|p| Vec6::from_column_slice(&r.as_slice()[6 * p..6 * p + 6]));
-        let x = blocks.solve(&parts).unwrap();
+        let g = Block6::from_fn(|i, j| ((i + 2 * j) % 5) as f64 - 2.0);
+        let (x, y) = blocks.solve(&parts, &g).unwrap();
+        let mut g_full = SMatrix::<f64, 18, 6>::zeros();
+        g_full.fixed_rows_mut::<6>(0).copy_from(&g);
+        let y_reference = full.lu().solve(&g_full).unwrap();
         // Both are direct solves of a well-conditioned system: agreement to rounding.
-        for (p, xp) in x.iter().enumerate() {
+        for p in 0..3 {
             let refp = reference.fixed_rows::<6>(6 * p);
-            assert!((xp - refp).norm() < 1e-12 * reference.norm(), "block {p}");
+            assert!((x[p] - refp).norm() < 1e-12 * reference.norm(), "block {p}");
+            let refy = y_reference.fixed_rows::<6>(6 * p);
+            assert!(
+                (y[p] - refy).norm() < 1e-12 * y_reference.norm(),
+                "G, block {p}"
+            );
         }
     }
 

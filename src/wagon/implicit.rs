@@ -88,9 +88,7 @@ impl Wagon {
         }
         let h = implicit_damping_s;
         if !self.wedges.is_empty() || h > 0.0 {
-            for bogie in 0..2 {
-                self.solve_bogie(&k, bogie, h, &q, a);
-            }
+            self.solve_car_body_and_bogies(&k, h, &q, a);
         }
         if h > 0.0 && speed_m_s > 0.0 {
             for n in 0..4 {
@@ -111,46 +109,96 @@ impl Wagon {
         }
     }
 
-    /// One bogie's 18-DOF block (bolster, left sideframe, right sideframe) of
-    /// [`Self::accelerations`], assembled as its arrowhead of 6×6 blocks
-    /// ([`crate::wagon::bogie_block`]).
-    fn solve_bogie(
+    /// The car body and the two bogies of [`Self::accelerations`]: 6 + 2 × 18 DOF, coupled only
+    /// through the centre bowls' friction (between the car body and each bolster), so the
+    /// system is an arrowhead of the car body and the two bogie blocks A_i,
+    ///
+    /// [A_c E_0 E_1; F_0 A_0 0; F_1 0 A_1]·(ẍ_c, ẍ_0, ẍ_1) = (Q_c, Q_0, Q_1),
+    ///
+    /// E_i, F_i nonzero in the bolster columns/rows only. Each bogie block is solved for its
+    /// right-hand side and for F_i ([`BogieMatrix::solve`]); the car body's accelerations then
+    /// solve the 6×6 Schur complement A_c − Σ E_i·A_i⁻¹·F_i, and the bogies' follow by back
+    /// substitution. With h = 0 the couplings vanish and the car body is its diagonal mass.
+    fn solve_car_body_and_bogies(
         &self,
         k: &Kinematics,
-        bogie: usize,
         h: f64,
         q: &[f64; N_DOF],
         a: &mut [f64; N_DOF],
     ) {
-        let base = [
-            layout::bolster(bogie),
-            layout::sideframe(bogie, 0),
-            layout::sideframe(bogie, 1),
-        ];
+        let part = |b: usize| Vec6::from_column_slice(&q[6 * b..6 * b + 6]);
+        let car = layout::CAR_BODY;
+        let mut schur = Block6::from_diagonal(&Vec6::from_column_slice(
+            &self.mass_diag()[6 * car..6 * car + 6],
+        ));
+        let mut rhs_c = part(car);
+        let mut solved = [([0; 3], [Vec6::zeros(); 3], [Block6::zeros(); 3]); 2];
+        for (bogie, slot) in solved.iter_mut().enumerate() {
+            let bodies = bogie_bodies(bogie);
+            let mut m = self.bogie_matrix(k, bogie, h);
+            let (mut e, mut f) = (Block6::zeros(), Block6::zeros());
+            if h > 0.0 {
+                for bowl in self
+                    .bowls
+                    .iter()
+                    .filter(|b| b.link.partner == Some(bodies[0]))
+                {
+                    bowl.damping_coupling(k, |u, w| {
+                        let u = u * h;
+                        let (uc, ub) = (u.fixed_rows::<6>(0), u.fixed_rows::<6>(6));
+                        let (wc, wb) = (w.fixed_rows::<6>(0), w.fixed_rows::<6>(6));
+                        schur -= uc * wc.transpose();
+                        e -= uc * wb.transpose();
+                        f -= ub * wc.transpose();
+                        m.subtract_bolster_outer(&ub.into_owned(), &wb.into_owned());
+                    });
+                }
+            }
+            let Some((x, y)) = m.solve(&bodies.map(part), &f) else {
+                a.fill(f64::NAN);
+                return;
+            };
+            schur -= e * y[0];
+            rhs_c -= e * x[0];
+            *slot = (bodies, x, y);
+        }
+        let a_c = solve6(schur, rhs_c).unwrap_or_else(|| Vec6::repeat(f64::NAN));
+        a[6 * car..6 * car + 6].copy_from_slice(a_c.as_slice());
+        for (bodies, x, y) in solved {
+            for (p, b) in bodies.iter().enumerate() {
+                a[6 * b..6 * b + 6].copy_from_slice((x[p] - y[p] * a_c).as_slice());
+            }
+        }
+    }
+
+    /// One bogie's 18-DOF block of M + M_w + h·C (bolster, left sideframe, right sideframe):
+    /// wedges and dampers, assembled as its arrowhead of 6×6 blocks
+    /// ([`crate::wagon::bogie_block`]); the centre bowls' share, which couples the bolster to
+    /// the car body, is added by the caller.
+    fn bogie_matrix(&self, k: &Kinematics, bogie: usize, h: f64) -> BogieMatrix {
+        let bodies = bogie_bodies(bogie);
         let mass = |b: usize| &self.mass_diag()[6 * b..6 * b + 6];
-        let mut m = BogieMatrix::diagonal(mass(base[0]), [mass(base[1]), mass(base[2])]);
-        let side_of = |partner: Option<usize>| usize::from(partner != Some(base[1]));
-        for wedge in self.wedges.iter().filter(|w| w.link.body == base[0]) {
+        let mut m = BogieMatrix::diagonal(mass(bodies[0]), [mass(bodies[1]), mass(bodies[2])]);
+        let side_of = |partner: Option<usize>| usize::from(partner != Some(bodies[1]));
+        for wedge in self.wedges.iter().filter(|w| w.link.body == bodies[0]) {
             let side = side_of(wedge.link.partner);
             wedge.implicit_coupling(k, h, |u, w| m.subtract_outer(side, u, w));
         }
         if h > 0.0 {
-            for d in self.dampers.iter().filter(|d| d.link.body == base[0]) {
+            for d in self.dampers.iter().filter(|d| d.link.body == bodies[0]) {
                 let side = side_of(d.link.partner);
                 d.damping_coupling(k, |u, w| m.subtract_outer(side, &(u * h), w));
             }
-            for bowl in self
-                .bowls
-                .iter()
-                .filter(|b| b.link.partner == Some(base[0]))
-            {
-                bowl.bolster_damping(k, |u, w| m.subtract_bolster_outer(&(u * h), w));
-            }
         }
-        let rhs = base.map(|b| Vec6::from_column_slice(&q[6 * b..6 * b + 6]));
-        let sol = m.solve(&rhs).unwrap_or([Vec6::repeat(f64::NAN); 3]);
-        for (b, x) in base.iter().zip(&sol) {
-            a[6 * b..6 * b + 6].copy_from_slice(x.as_slice());
-        }
+        m
     }
+}
+
+/// A bogie's bodies in block order: bolster, left sideframe, right sideframe.
+fn bogie_bodies(bogie: usize) -> [usize; 3] {
+    [
+        layout::bolster(bogie),
+        layout::sideframe(bogie, 0),
+        layout::sideframe(bogie, 1),
+    ]
 }

@@ -10,7 +10,7 @@
 //!   input, see `friction`), so the friction always opposes the sliding and vanishes with N.
 
 use super::Link;
-use crate::wagon::bogie_block::Vec6;
+use crate::wagon::bogie_block::Vec12;
 use crate::wagon::friction::Friction;
 use crate::wagon::kinematics::Kinematics;
 use crate::wagon::layout;
@@ -41,12 +41,17 @@ impl CentreBowlContact {
         f
     }
 
-    /// ∂Q_bolster/∂ẋ_bolster of the contact's friction, −μ'(V)·N·(J_xᵀJ_x + J_yᵀJ_y) with J
-    /// the bolster's point Jacobian, as outer products u·wᵀ passed to `add` (none while the
-    /// contact is open or its friction saturated). Only the bolster side: the car body is 130
-    /// times heavier, so its side of the friction stays explicit.
-    pub fn bolster_damping(&self, k: &Kinematics, mut add: impl FnMut(&Vec6, &Vec6)) {
-        let partner = self.link.partner.expect("centre bowl has a bolster");
+    /// ∂Q/∂ẋ of the contact's friction over (car body DOF, bolster DOF),
+    /// −N·Σ_{d = x, y} μ'(Δ̇_d)·J_dᵀJ_d with J_d = [J_car,d, −J_bolster,d] the row of the relative
+    /// point Jacobian (Δ̇ = J·ẋ; the friction −μ_eff(Δ̇_d)·N acts on the car body, its reaction on
+    /// the bolster), as outer products u·wᵀ passed to `add` (none while the contact is open or
+    /// its friction saturated). Both halves are needed: in stick the band slope (4 points ×
+    /// √2·μN/ε ≈ 1.1×10⁷ N·s/m per bowl for μ = 0.2, N ≈ 59 kN) makes the bowl a stiff damper on
+    /// the time scale of the light bolster, m_bolster/c ≈ 30 µs, and holding the car body's
+    /// velocity explicit in it made φ several per cent low at Δt = 1e-4 s in the
+    /// friction-controlled band ([`crate::wagon::implicit`]).
+    pub fn damping_coupling(&self, k: &Kinematics, mut add: impl FnMut(&Vec12, &Vec12)) {
+        let bolster = self.link.partner.expect("centre bowl has a bolster");
         let m = self.link.motion(k);
         let normal = self.vertical_stiffness_n_per_m * (-m.displacement.z).max(0.0);
         if normal == 0.0 {
@@ -60,11 +65,18 @@ impl CentreBowlContact {
         if slopes == [0.0, 0.0] {
             return;
         }
-        let j = k.point_jacobian(partner, &self.link.point);
+        let j_car = k.point_jacobian(self.link.body, &self.link.point);
+        let j_bolster = k.point_jacobian(bolster, &self.link.point);
         for (row, slope) in slopes.into_iter().enumerate() {
             if slope != 0.0 {
-                let jr = j.row(row).transpose();
-                add(&(jr * (-normal * slope)), &jr);
+                let j = Vec12::from_fn(|i, _| {
+                    if i < 6 {
+                        j_car[(row, i)]
+                    } else {
+                        -j_bolster[(row, i - 6)]
+                    }
+                });
+                add(&(j * (-normal * slope)), &j);
             }
         }
     }
