@@ -58,42 +58,42 @@ fn static_start_state_passes_the_analytic_checks() {
 #[test]
 fn phi_changes_less_than_half_a_percent_when_the_step_halves() {
     // The criterion on the full 001 passage at μ_w = 0.3, f = 4 Hz, the published
-    // resonance peak of that friction (001 §5), where the wedges stick and slip every cycle.
-    // (Near 2.7–3 Hz the response has a jump between a stuck and a sliding suspension, and the
-    // step decides on which side a case falls: see the step-convergence table in the README.)
-    let full = |extra: &[&str]| {
-        let mut o: Vec<String> = [
-            "wedge.friction_coefficient=0.3",
-            "irregularity.frequency_hz=4.0",
-        ]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-        o.extend(extra.iter().map(|s| s.to_string()));
-        Case::load(
-            std::path::Path::new(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/data/sun_cole_2006_case.toml"
-            )),
-            &o,
-        )
-        .unwrap()
-    };
-    let coarse_case = full(&[]);
-    let half = format!(
-        "solver.time_step_s={}",
-        coarse_case.input.solver.time_step_s / 2.0
-    );
-    let coarse = run_case(&coarse_case, &|_| {}).unwrap();
-    let fine = run_case(&full(&[&half]), &|_| {}).unwrap();
-    for (c, f) in coarse.stats.iter().zip(&fine.stats) {
-        let change = (c.phi() - f.phi()).abs() / f.phi();
-        assert!(
-            change < 5e-3,
-            "φ {} at dt, {} at dt/2: {:.3} %",
-            c.phi(),
-            f.phi(),
-            change * 100.0
+    // resonance peak of that friction (001 §5), where the wedges stick and slip every cycle, and
+    // at μ_w = 0.2, f = 3 Hz, in the friction-controlled band (2.7–3 Hz) where the suspension
+    // switches between sticking and sliding: there φ was 1.7 % low at the default step while
+    // the centre bowls' friction was explicit on the car body's side (`src/wagon/implicit.rs`).
+    for (mu, f_hz) in [("0.3", "4.0"), ("0.2", "3.0")] {
+        let full = |extra: &[&str]| {
+            let mut o = vec![
+                format!("wedge.friction_coefficient={mu}"),
+                format!("irregularity.frequency_hz={f_hz}"),
+            ];
+            o.extend(extra.iter().map(|s| s.to_string()));
+            Case::load(
+                std::path::Path::new(concat!(
+                    env!("CARGO_MANIFEST_DIR"),
+                    "/data/sun_cole_2006_case.toml"
+                )),
+                &o,
+            )
+            .unwrap()
+        };
+        let coarse_case = full(&[]);
+        let half = format!(
+            "solver.time_step_s={}",
+            coarse_case.input.solver.time_step_s / 2.0
         );
+        let coarse = run_case(&coarse_case, &|_| {}).unwrap();
+        let fine = run_case(&full(&[&half]), &|_| {}).unwrap();
+        for (c, f) in coarse.stats.iter().zip(&fine.stats) {
+            let change = (c.phi() - f.phi()).abs() / f.phi();
+            assert!(
+                change < 5e-3,
+                "μ_w = {mu}, {f_hz} Hz: φ {} at dt, {} at dt/2: {:.3} %",
+                c.phi(),
+                f.phi(),
+                change * 100.0
+            );
+        }
     }
 }

@@ -21,11 +21,11 @@
 //!   step compliance Δt²/(4·m_eff) stays well below one (≈ 0.1 at Δt = 1e-4 s).
 //!
 //! Accuracy: first order in Δt. Step convergence over the 001 sweep (README, "Time step and
-//! accuracy"; `tests/sim_physics.rs` asserts < 0.5 % at μ_w = 0.3, 4 Hz): φ changes < 0.1 % when
-//! Δt = 1e-4 s halves, except in the friction-controlled resonance band (2.7–3 Hz), where the
-//! wedges' stick time scale m/(√2·μN/ε) ≈ 20–50 µs is not resolved and φ moves by 1–5 % until
-//! Δt ≈ 2.5e-5 s. (Refining the step only where an element crosses its band edge, and a
-//! second-order Rosenbrock-W step, were both tried: neither changes these numbers.)
+//! accuracy"; `tests/sim_physics.rs` asserts < 0.5 % at μ_w = 0.3, 4 Hz and μ_w = 0.2, 3 Hz):
+//! φ changes < 0.1 % when Δt = 1e-4 s halves, including the friction-controlled resonance band
+//! (2.7–3 Hz). That needs the centre-bowl friction implicit on both the bolster's and the car
+//! body's side (`src/wagon/implicit.rs`); with the car body's side explicit φ was 1–5 % low
+//! in the band at Δt = 1e-4 s.
 
 use crate::analysis::WheelLoadStats;
 use crate::contact::hertz_load_n;

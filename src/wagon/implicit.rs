@@ -15,11 +15,22 @@
 //! accelerations are kinematic, so their reactions are affine in ẍ; always implicit, since
 //! lagging it is unstable, see `elements::wedge`). C holds the wedge friction of both faces
 //! (the exact tangent ∂Q/∂μ·μ′·∂V/∂ẋ, including the change of N1, N2 with μ), the viscous
-//! dampers, the centre-bowl friction on the bolster side (the car body is 130 times heavier and
-//! keeps its side explicit) and, at speed, the wheelsets' creep damping f11/V, f22/V. Both keep
-//! the block structure: each bogie's bolster and two sideframes (18 DOF), each wheelset (6 DOF);
-//! the car body is diagonal. Saturated friction (|V| > ε) has zero slope and is unchanged; the
-//! normal forces in C are frozen over the step.
+//! dampers, the centre-bowl friction on both of its sides (car body and bolster) and, at speed,
+//! the wheelsets' creep damping f11/V, f22/V. The blocks stay small: the car body with the two
+//! bogies' bolsters and sideframes (6 + 2 × 18 DOF, a nested arrowhead solved by Schur
+//! complements, see `Wagon::solve_car_body_and_bogies`), and each wheelset (6 DOF).
+//! Saturated friction (|V| > ε) has zero slope and is unchanged; the normal forces in C are
+//! frozen over the step.
+//!
+//! The bowl friction must be implicit on both sides even though the car body is 130 times
+//! heavier than a bolster: in stick its band slope (≈ 1.1×10⁷ N·s/m per bowl in x) makes the
+//! bowl a stiff damper between the two. Linearising only the bolster's half (the car body's
+//! velocity held at the start of the step) leaves h·C·ẍ_car out of the friction on the bolster
+//! and h·C·ẍ_bolster out of the reaction on the car body, force errors of order h·C·ẍ with
+//! h·C ≈ 1.1×10³ kg at Δt = 1e-4 s, three times the bolster's mass (365 kg). That made φ first
+//! order in Δt with a large constant in the friction-controlled band (μ_w = 0.2, 3 Hz:
+//! φ = 1.210, 1.231, 1.263 at Δt = 100, 50, 25 µs, tending to 1.280); with both sides implicit
+//! φ = 1.2805 at 100 and at 50 µs.
 //!
 //! Choice of h: with a backward-Euler velocity update v⁺ = v + h·ẍ, h = Δt (L-stable for any
 //! damping); with Zhai's two-step update ([`crate::integrator::advance`]),
@@ -85,9 +96,7 @@ impl Wagon {
         }
         let h = implicit_damping_s;
         if !self.wedges.is_empty() || h > 0.0 {
-            for bogie in 0..2 {
-                self.solve_bogie(&k, bogie, h, &q, a);
-            }
+            self.solve_car_body_and_bogies(&k, h, &q, a);
         }
         if h > 0.0 && speed_m_s > 0.0 {
             for n in 0..4 {
@@ -111,25 +120,95 @@ impl Wagon {
         }
     }
 
-    /// One bogie's 18-DOF block (bolster, left sideframe, right sideframe) of
-    /// [`Self::accelerations`].
-    fn solve_bogie(
+    /// The car body and the two bogies of [`Self::accelerations`]: 6 + 2 × 18 DOF, coupled only
+    /// through the centre bowls' friction (between the car body and each bolster), so the
+    /// system is an arrowhead of the car body and the two bogie blocks A_i,
+    ///
+    /// [A_c E_0 E_1; F_0 A_0 0; F_1 0 A_1]·(ẍ_c, ẍ_0, ẍ_1) = (Q_c, Q_0, Q_1),
+    ///
+    /// E_i, F_i nonzero in the bolster columns/rows only. Each bogie block is solved for its
+    /// right-hand side and for F_i ([`solve_bogie_block`]); the car body's accelerations then
+    /// solve the 6×6 Schur complement A_c − Σ E_i·A_i⁻¹·F_i, and the bogies' follow by back
+    /// substitution. With h = 0 the couplings vanish and the car body is its diagonal mass.
+    fn solve_car_body_and_bogies(
         &self,
         k: &Kinematics,
-        bogie: usize,
         h: f64,
         q: &[f64; N_DOF],
         a: &mut [f64; N_DOF],
     ) {
+        let car = 6 * layout::CAR_BODY;
+        let mut schur =
+            Block6::from_diagonal(&Vec6::from_column_slice(&self.mass_diag()[car..car + 6]));
+        let mut rhs_c = Vec6::from_column_slice(&q[car..car + 6]);
+        let mut solved = [SMatrix::<f64, 18, 7>::zeros(); 2];
+        for (bogie, x) in solved.iter_mut().enumerate() {
+            let global = Self::bogie_dofs(bogie);
+            let mut m = self.bogie_block(k, bogie, h);
+            let (mut e, mut f) = (Block6::zeros(), Block6::zeros());
+            if h > 0.0 {
+                let bolster = layout::bolster(bogie);
+                let mut c = SMatrix::<f64, 12, 12>::zeros();
+                for bowl in self
+                    .bowls
+                    .iter()
+                    .filter(|b| b.link.partner == Some(bolster))
+                {
+                    debug_assert_eq!(bowl.link.body, layout::CAR_BODY);
+                    c += bowl.damping_coupling(k);
+                }
+                c *= h;
+                schur -= c.fixed_view::<6, 6>(0, 0);
+                e -= c.fixed_view::<6, 6>(0, 6);
+                f -= c.fixed_view::<6, 6>(6, 0);
+                let mut bb = m.fixed_view_mut::<6, 6>(0, 0);
+                bb -= c.fixed_view::<6, 6>(6, 6);
+            }
+            // Right-hand sides: F_i in the bolster rows (columns 0–5), Q_i (column 6).
+            let mut r = SMatrix::<f64, 18, 7>::zeros();
+            r.fixed_view_mut::<6, 6>(0, 0).copy_from(&f);
+            for l in 0..18 {
+                r[(l, 6)] = q[global[l]];
+            }
+            *x = solve_bogie_block(&m, &r);
+            let bolster_rows = x.fixed_rows::<6>(0);
+            schur -= e * bolster_rows.fixed_columns::<6>(0);
+            rhs_c -= e * bolster_rows.column(6);
+        }
+        let a_c = schur
+            .lu()
+            .solve(&rhs_c)
+            .unwrap_or_else(|| Vec6::repeat(f64::NAN));
+        a[car..car + 6].copy_from_slice(a_c.as_slice());
+        for (bogie, x) in solved.iter().enumerate() {
+            let a_b = x.column(6) - x.fixed_columns::<6>(0) * a_c;
+            let global = Self::bogie_dofs(bogie);
+            for l in 0..18 {
+                a[global[l]] = a_b[l];
+            }
+        }
+    }
+
+    /// Global DOF index of each of a bogie block's 18 local DOF (bolster, left sideframe,
+    /// right sideframe).
+    fn bogie_dofs(bogie: usize) -> [usize; 18] {
         let base = [
             layout::bolster(bogie),
             layout::sideframe(bogie, 0),
             layout::sideframe(bogie, 1),
         ];
-        let global = |l: usize| 6 * base[l / 6] + l % 6;
+        std::array::from_fn(|l| 6 * base[l / 6] + l % 6)
+    }
+
+    /// One bogie's 18-DOF block of M + M_w + h·C (bolster, left sideframe, right sideframe):
+    /// wedges, dampers; the centre bowls' share is added by the caller, which couples the
+    /// bolster to the car body.
+    fn bogie_block(&self, k: &Kinematics, bogie: usize, h: f64) -> SMatrix<f64, 18, 18> {
+        let (bolster, sideframe_left) = (layout::bolster(bogie), layout::sideframe(bogie, 0));
+        let global = Self::bogie_dofs(bogie);
         let mut m = SMatrix::<f64, 18, 18>::zeros();
         for l in 0..18 {
-            m[(l, l)] = self.mass_diag()[global(l)];
+            m[(l, l)] = self.mass_diag()[global[l]];
         }
         // Subtract a 12×12 coupling over (bolster, sideframe of `side`) from the block.
         let mut subtract = |c: &SMatrix<f64, 12, 12>, side: usize, scale: f64| {
@@ -140,42 +219,33 @@ impl Wagon {
                 }
             }
         };
-        let side_of = |partner: Option<usize>| if partner == Some(base[1]) { 1 } else { 2 };
-        for wedge in self.wedges.iter().filter(|w| w.link.body == base[0]) {
+        let side_of = |partner: Option<usize>| {
+            if partner == Some(sideframe_left) {
+                1
+            } else {
+                2
+            }
+        };
+        for wedge in self.wedges.iter().filter(|w| w.link.body == bolster) {
             let side = side_of(wedge.link.partner);
             subtract(&wedge.inertia_and_damping_coupling(k, h), side, 1.0);
         }
         if h > 0.0 {
-            for d in self.dampers.iter().filter(|d| d.link.body == base[0]) {
+            for d in self.dampers.iter().filter(|d| d.link.body == bolster) {
                 subtract(&d.damping_coupling(k), side_of(d.link.partner), h);
             }
-            for bowl in self
-                .bowls
-                .iter()
-                .filter(|b| b.link.partner == Some(base[0]))
-            {
-                let c = bowl.bolster_damping(k);
-                for i in 0..6 {
-                    for j in 0..6 {
-                        m[(i, j)] -= h * c[(i, j)];
-                    }
-                }
-            }
         }
-        let rhs = SVector::<f64, 18>::from_fn(|l, _| q[global(l)]);
-        let sol = solve_bogie_block(&m, &rhs);
-        for l in 0..18 {
-            a[global(l)] = sol[l];
-        }
+        m
     }
 }
 
 type Block6 = SMatrix<f64, 6, 6>;
 type Vec6 = SVector<f64, 6>;
 
-/// Solve the bogie block A·x = r. Every element of the block joins the bolster to a sideframe
-/// (wedges, dampers) or acts on the bolster alone (centre bowls), so the two sideframes are not
-/// coupled to each other and A is an arrowhead of 6×6 blocks,
+/// Solve the bogie block A·x = r for C right-hand sides. Every element of the block joins the
+/// bolster to a sideframe (wedges, dampers) or acts on the bolster alone (the bolster's own
+/// share of the centre bowls), so the two sideframes are not coupled to each other and A is an
+/// arrowhead of 6×6 blocks,
 ///
 /// A = [B C1 C2; D1 S1 0; D2 0 S2]:
 ///
@@ -183,8 +253,11 @@ type Vec6 = SVector<f64, 6>;
 /// B − Σ Ci·Si⁻¹·Di, three 6×6 factorisations instead of one 18×18. (Should a future element
 /// couple the sideframes, the general LU takes over.) A singular block gives NaN, which the
 /// integrator's finite-state check reports.
-fn solve_bogie_block(m: &SMatrix<f64, 18, 18>, r: &SVector<f64, 18>) -> SVector<f64, 18> {
-    let nan = || SVector::<f64, 18>::repeat(f64::NAN);
+fn solve_bogie_block<const C: usize>(
+    m: &SMatrix<f64, 18, 18>,
+    r: &SMatrix<f64, 18, C>,
+) -> SMatrix<f64, 18, C> {
+    let nan = || SMatrix::<f64, 18, C>::repeat(f64::NAN);
     let coupled = m
         .fixed_view::<6, 6>(6, 12)
         .iter()
@@ -194,10 +267,10 @@ fn solve_bogie_block(m: &SMatrix<f64, 18, 18>, r: &SVector<f64, 18>) -> SVector<
         return m.clone_owned().lu().solve(r).unwrap_or_else(nan);
     }
     let block = |i: usize, j: usize| -> Block6 { m.fixed_view::<6, 6>(6 * i, 6 * j).into_owned() };
-    let part = |i: usize| -> Vec6 { r.fixed_rows::<6>(6 * i).into_owned() };
+    let part = |i: usize| -> SMatrix<f64, 6, C> { r.fixed_rows::<6>(6 * i).into_owned() };
     let mut schur = block(0, 0);
     let mut rhs_b = part(0);
-    let mut eliminated = [(Block6::zeros(), Vec6::zeros()); 2];
+    let mut eliminated = [(Block6::zeros(), SMatrix::<f64, 6, C>::zeros()); 2];
     for side in 1..3 {
         let lu = block(side, side).lu();
         let (Some(s_inv_d), Some(s_inv_r)) = (lu.solve(&block(side, 0)), lu.solve(&part(side)))
@@ -212,7 +285,7 @@ fn solve_bogie_block(m: &SMatrix<f64, 18, 18>, r: &SVector<f64, 18>) -> SVector<
     let Some(x_b) = schur.lu().solve(&rhs_b) else {
         return nan();
     };
-    let mut x = SVector::<f64, 18>::zeros();
+    let mut x = SMatrix::<f64, 18, C>::zeros();
     x.fixed_rows_mut::<6>(0).copy_from(&x_b);
     for (side, (s_inv_d, s_inv_r)) in eliminated.iter().enumerate() {
         x.fixed_rows_mut::<6>(6 * (side + 1))

@@ -14,7 +14,7 @@ use crate::wagon::friction::Friction;
 use crate::wagon::kinematics::Kinematics;
 use crate::wagon::layout;
 use crate::wagon::params::WagonParams;
-use nalgebra::{SMatrix, Vector3};
+use nalgebra::{Matrix2, SMatrix, Vector2, Vector3};
 
 #[derive(Debug, Clone)]
 pub struct CentreBowlContact {
@@ -40,19 +40,38 @@ impl CentreBowlContact {
         f
     }
 
-    /// ∂Q_bolster/∂ẋ_bolster of the contact's friction (6×6): −μ'(V)·N·(J_xᵀJ_x + J_yᵀJ_y) with
-    /// J the bolster's point Jacobian. Only the bolster side: the car body is 130 times heavier,
-    /// so its side of the friction stays explicit.
-    pub fn bolster_damping(&self, k: &Kinematics) -> SMatrix<f64, 6, 6> {
+    /// ∂Q/∂ẋ of the contact's friction over (car body DOF, bolster DOF), 12×12:
+    /// −N·Σ_{d = x, y} μ'(Δ̇_d)·J_dᵀJ_d with J_d = [J_car,d, −J_bolster,d] the row of the relative
+    /// point Jacobian (the relative velocity is Δ̇ = J·ẋ and the friction −μ_eff(Δ̇_d)·N acts on the
+    /// car body, its reaction on the bolster). Both halves are needed: in stick the band slope
+    /// (4 points × √2·μN/ε ≈ 1.1×10⁷ N·s/m per bowl for μ = 0.2, N ≈ 59 kN) makes the bowl a
+    /// stiff damper on the time scale of the light bolster, m_bolster/c ≈ 30 µs, and holding the
+    /// car body's velocity explicit in it made φ several per cent low at Δt = 1e-4 s in the
+    /// friction-controlled band (`crate::wagon::implicit`).
+    pub fn damping_coupling(&self, k: &Kinematics) -> SMatrix<f64, 12, 12> {
         let partner = self.link.partner.expect("centre bowl has a bolster");
         let d = self.link.relative_displacement(k);
         let v = self.link.relative_velocity(k);
         let normal = self.vertical_stiffness_n_per_m * (-d.z).max(0.0);
-        let j = k.point_jacobian(partner, &self.link.point);
-        let (jx, jy) = (j.row(0), j.row(1));
-        -(normal
-            * (self.friction.slope_per_m_s(v.x) * jx.transpose() * jx
-                + self.friction.slope_per_m_s(v.y) * jy.transpose() * jy))
+        let (slope_x, slope_y) = (
+            self.friction.slope_per_m_s(v.x),
+            self.friction.slope_per_m_s(v.y),
+        );
+        if normal == 0.0 || (slope_x == 0.0 && slope_y == 0.0) {
+            return SMatrix::zeros();
+        }
+        // The x and y rows of the relative point Jacobian [J_car, −J_bolster].
+        let mut j = SMatrix::<f64, 2, 12>::zeros();
+        j.fixed_view_mut::<2, 6>(0, 0).copy_from(
+            &k.point_jacobian(self.link.body, &self.link.point)
+                .fixed_rows::<2>(0),
+        );
+        j.fixed_view_mut::<2, 6>(0, 6).copy_from(
+            &-k.point_jacobian(partner, &self.link.point)
+                .fixed_rows::<2>(0),
+        );
+        let slopes = Matrix2::from_diagonal(&Vector2::new(-normal * slope_x, -normal * slope_y));
+        j.transpose() * (slopes * j)
     }
 
     /// Elastic energy of the three springs.
