@@ -131,9 +131,9 @@ fn static_state_stays_static_at_speed() {
 /// - h = 0: the wedge reactions are affine in ẍ, so M·a = Q(x, v, a) holds to rounding on all
 ///   66 DOF (the inertia terms are exact);
 /// - h > 0: a must solve M·a = Q(x, v + h·a, a) up to the linearisation's Taylor remainder,
-///   O(h²). Two parts are linearised on purpose and kept out: the car body's side of the
-///   centre-bowl friction is explicit (its velocity is not advanced and its rows are left out),
-///   and C is evaluated at ẍ = 0, so the wedge's bilinear inertia–friction term
+///   O(h²), on all 66 DOF (the centre-bowl friction is implicit on both of its sides). One
+///   part is linearised on purpose and kept out: C is evaluated at ẍ = 0, so the wedge's
+///   bilinear inertia–friction term
 ///   (∂²Q/∂μ∂ẍ)·ẍ·μ′·ΔV is dropped — an O(h·|ẍ|²) residual, ~6 % of h·C·a at the large
 ///   accelerations of this test state (≈ m_w·|ẍ|/(P0 + m_w·g) of it, < 1 % at the ~1 g of a
 ///   passage). The wedges are therefore given 1 g of mass for this part.
@@ -145,24 +145,16 @@ fn implicit_accelerations_solve_the_linearised_equations() {
     let speed = 3.35;
     // Relative sliding speeds of a few mm/s: inside the 6 mm/s friction band of most faces.
     let v: [f64; N_DOF] = std::array::from_fn(|i| 1e-3 * ((i % 7) as f64 - 3.0));
-    let car_body = 6 * layout::CAR_BODY;
     let residual = |w: &Wagon, h: f64| {
         let st = w.static_on_rigid_rails().unwrap();
         let mut a = [0.0; N_DOF];
         w.accelerations(&st.x, &v, &st.wheel_loads_n, speed, None, h, &mut a, None);
-        let rows: Vec<usize> = (0..N_DOF)
-            .filter(|i| h == 0.0 || !(car_body..car_body + 6).contains(i))
-            .collect();
-        let mut v_new = v;
-        for &i in &rows {
-            v_new[i] += h * a[i];
-        }
+        let v_new: [f64; N_DOF] = std::array::from_fn(|i| v[i] + h * a[i]);
         let mut q = [0.0; N_DOF];
         w.forces(&st.x, &v_new, &a, &st.wheel_loads_n, speed, &mut q, None);
         let mut q_old = [0.0; N_DOF];
         w.forces(&st.x, &v, &a, &st.wheel_loads_n, speed, &mut q_old, None);
-        let norm =
-            |f: &dyn Fn(usize) -> f64| rows.iter().map(|&i| f(i).powi(2)).sum::<f64>().sqrt();
+        let norm = |f: &dyn Fn(usize) -> f64| (0..N_DOF).map(|i| f(i).powi(2)).sum::<f64>().sqrt();
         (
             norm(&|i| w.mass_diag()[i] * a[i] - q[i]),
             norm(&|i| q[i] - q_old[i]),

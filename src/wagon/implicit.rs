@@ -15,14 +15,25 @@
 //! accelerations are kinematic, so their reactions are affine in ẍ; always implicit, since
 //! lagging it is unstable, see `elements::wedge`). C holds the wedge friction of both faces
 //! (the exact tangent ∂Q/∂μ·μ′·∂V/∂ẋ, including the change of N1, N2 with μ), the viscous
-//! dampers, the centre-bowl friction on the bolster side (the car body is 130 times heavier and
-//! keeps its side explicit) and, at speed, the wheelsets' creep damping f11/V, f22/V. Both keep
-//! the block structure: each bogie's bolster and two sideframes (18 DOF, an arrowhead of 6×6
-//! blocks assembled from the elements' low-rank terms, [`crate::wagon::bogie_block`]), each
-//! wheelset (6 DOF); the car body is diagonal. Saturated friction (|V| > ε) has zero slope and
-//! is unchanged; the normal forces in C are frozen over the step (C is evaluated at ẍ = 0, so
-//! the wedges' bilinear inertia–friction term is dropped: an O(h·|ẍ|²) residual, checked in
+//! dampers, the centre-bowl friction on both of its sides (car body and bolster) and, at speed,
+//! the wheelsets' creep damping f11/V, f22/V. The blocks stay small: the car body with the two
+//! bogies' bolsters and sideframes (6 + 2 × 18 DOF, a nested arrowhead solved by Schur
+//! complements, see `Wagon::solve_car_body_and_bogies`; each bogie an arrowhead of 6×6 blocks
+//! assembled from the elements' low-rank terms, [`crate::wagon::bogie_block`]), and each
+//! wheelset (6 DOF). Saturated friction (|V| > ε) has zero slope and is unchanged; the normal
+//! forces in C are frozen over the step (C is evaluated at ẍ = 0, so the wedges' bilinear
+//! inertia–friction term is dropped: an O(h·|ẍ|²) residual, checked in
 //! `tests/wagon_stabilised.rs`).
+//!
+//! The bowl friction must be implicit on both sides even though the car body is 130 times
+//! heavier than a bolster: in stick its band slope (≈ 1.1×10⁷ N·s/m per bowl in x) makes the
+//! bowl a stiff damper between the two. Linearising only the bolster's half (the car body's
+//! velocity held at the start of the step) leaves h·C·ẍ_car out of the friction on the bolster
+//! and h·C·ẍ_bolster out of the reaction on the car body, force errors of order h·C·ẍ with
+//! h·C ≈ 1.1×10³ kg at Δt = 1e-4 s, three times the bolster's mass (365 kg). That made φ first
+//! order in Δt with a large constant in the friction-controlled band (μ_w = 0.2, 3 Hz:
+//! φ = 1.210, 1.231, 1.263 at Δt = 100, 50, 25 µs, tending to 1.280); with both sides implicit
+//! φ = 1.2805 at 100 and at 50 µs.
 //!
 //! Choice of h: with a backward-Euler velocity update v⁺ = v + h·ẍ, h = Δt (L-stable for any
 //! damping); with Zhai's two-step update ([`crate::integrator::advance`]),
