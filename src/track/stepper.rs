@@ -151,16 +151,26 @@ impl TrackStepper {
 /// (vertical, lateral, torsion) are not coupled by the seats — so the kernels skip it: under
 /// vertical wheel loads alone the lateral and torsion fields are never excited.
 pub(super) fn quiescent(state: [&[f64]; 4], starts: &[usize], n: usize) -> bool {
-    // OR of the bit patterns without the sign bit (−0.0 counts as zero): no early exit, so the
-    // scan vectorises, and a denormal is not mistaken for zero.
-    starts.iter().all(|&s| {
-        state.iter().all(|v| {
-            v[s..s + n]
-                .iter()
-                .fold(0u64, |bits, x| bits | (x.to_bits() << 1))
-                == 0
-        })
-    })
+    starts
+        .iter()
+        .all(|&s| state.iter().all(|v| all_zero(&v[s..s + n])))
+}
+
+/// Whether every entry is ±0.0: an OR of the bit patterns without the sign bit, in four lanes
+/// and without an early exit so that it vectorises (a denormal is not mistaken for zero).
+fn all_zero(v: &[f64]) -> bool {
+    let mut lanes = [0u64; 4];
+    let chunks = v.chunks_exact(4);
+    let tail = chunks
+        .remainder()
+        .iter()
+        .fold(0u64, |b, x| b | (x.to_bits() << 1));
+    for c in chunks {
+        for (lane, x) in lanes.iter_mut().zip(c) {
+            *lane |= x.to_bits() << 1;
+        }
+    }
+    (lanes[0] | lanes[1] | lanes[2] | lanes[3] | tail) == 0
 }
 
 /// Seat constants of one field, shared by the step kernels: the pad (or lumped) damper c1 and,
