@@ -51,6 +51,9 @@ fn bad_case_inputs_exit_2_naming_the_key() {
     refused("solver.time_step_s=0.01", "solver.time_step_s");
     refused("track.track.mods=60", "mods");
     refused("wagon.wedge.mass_kg=-1", "wedge.mass_kg");
+    // tiny_case: Δt = 1e-4 s, so 3000 Hz is not 10 kHz/k; the message offers 3333.333 and 2500.
+    refused("output.rate_hz=3000", "output.rate_hz");
+    refused("output.rate_hz=3000", "2500");
 }
 
 #[test]

@@ -97,3 +97,53 @@ fn phi_changes_less_than_half_a_percent_when_the_step_halves() {
         }
     }
 }
+
+/// The wheel–rail contact is solved with the rails' answer to it (`implicit_contact`): after
+/// every step each wheel load is the Hertz load of 001 eq. 6 for the rail displacement at the
+/// END of that step, F_i = C_H·max(w_i − r_i − z_i, 0)^{3/2} — which an explicit coupling on
+/// the predicted rail only approximates. Checked from the outside over 0.4 s of the tiny case,
+/// dips included.
+#[test]
+fn wheel_loads_are_the_hertz_loads_of_the_end_of_step_rail() {
+    let model = wagontrack::simulation::run::build_model(&case(&[])).unwrap();
+    let mut s = model.static_state().unwrap();
+    let mut ws = model.workspace().unwrap();
+    let mut worst: f64 = 0.0;
+    for _ in 0..4000 {
+        model.step(&mut s, &mut ws, true).unwrap();
+        let x_ref = model.x_ref0_m + model.speed_m_s * s.time_s;
+        let offsets = model.wagon.wheel_x_offsets_m(&s.x);
+        let z = model.wagon.wheel_contact_z_m(&s.x);
+        for i in 0..8 {
+            let depth = model.irregularity.depth_at(x_ref + offsets[i]);
+            let hertz = wagontrack::contact::hertz_load_n(model.c_h, s.rail_w_m[i] - depth - z[i]);
+            worst = worst.max((s.loads_n[i] - hertz).abs() / hertz.max(1.0));
+        }
+    }
+    // The per-mode kernel (n_m < N_s) makes the step compliance exact, so only the solver's
+    // 1e-12 stopping test and rounding remain.
+    assert!(worst < 1e-9, "largest relative mismatch {worst}");
+}
+
+/// With the implicit contact the coupling has no step limit of its own: at four times the
+/// default step of the tiny case, and with aliased modes (n_m = 240 > N_s = 146, where the
+/// rail's one-step effective mass is smaller still), φ stays within 1 % of the fine-step value
+/// (first order: 0.2 % per halving at the default step, README). The explicit coupling on the
+/// predicted rail diverged here, and in the full passage at n_m = 240 and 2e-4 s it chattered
+/// to φ ≈ 7 without diverging.
+#[test]
+fn coupling_stays_stable_at_large_steps_and_many_modes() {
+    let phi = |dt: &str| {
+        let c = case(&[
+            "track.track.modes=240",
+            &format!("solver.time_step_s={dt}"),
+            "output.rate_hz=250",
+        ]);
+        run_case(&c, &|_| {}).unwrap().phi()
+    };
+    let (coarse, fine) = (phi("4e-4"), phi("1e-4"));
+    assert!(
+        (coarse - fine).abs() < 0.01 * fine,
+        "φ {coarse} at 4e-4 s vs {fine} at 1e-4 s"
+    );
+}

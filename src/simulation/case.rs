@@ -173,6 +173,18 @@ impl Case {
                 1.0 / input.solver.time_step_s
             )));
         }
+        // Samples are taken every k-th step; a rate that is not 1/(k·Δt) would be stored as a
+        // rate the file does not have.
+        if (step_per_output - step_per_output.round()).abs() > 1e-6 * step_per_output {
+            let step_rate = 1.0 / input.solver.time_step_s;
+            return Err(c.inconsistent(format!(
+                "output.rate_hz = {} is not the step rate 1/solver.time_step_s = {step_rate} Hz \
+                 divided by a whole number: use {step_rate}/k Hz, e.g. {} or {} Hz",
+                input.output.rate_hz,
+                short(step_rate / step_per_output.floor()),
+                short(step_rate / step_per_output.ceil())
+            )));
+        }
         let irregularity = CosineDips {
             wavelength_m: irr.wavelength_m,
             depth_m: irr.depth_m,
@@ -247,4 +259,10 @@ fn remove_key(table: &mut toml::Table, dotted: &str) {
         }
     }
     node.remove(last);
+}
+
+/// A rate for a message: three decimals at most, no trailing zeros.
+fn short(hz: f64) -> String {
+    let s = format!("{hz:.3}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
 }

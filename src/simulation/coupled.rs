@@ -15,22 +15,28 @@
 //! - track: Newmark average acceleration ([`crate::track::TrackStepper`]), unconditionally
 //!   stable and energy-conserving, so the kHz shear and torsion modes of the Timoshenko rails do
 //!   not constrain the step;
-//! - contact: evaluated at t + Δt from the wagon's new positions and the track's predicted
-//!   displacement q + Δt·q̇ + Δt²/2·q̈; the loads drive the track step and the wagon's next
-//!   accelerations. The explicit coupling is stable while the Hertz stiffness times the rail's
-//!   step compliance Δt²/(4·m_eff) stays well below one (≈ 0.1 at Δt = 1e-4 s).
+//! - contact: solved at t + Δt together with the rails' answer to it
+//!   ([`crate::simulation::implicit_contact`]): the track is stepped under the previous loads
+//!   at the new wheel positions, the eight Hertz equations F = C_H·max(w − r − z, 0)^{3/2} are
+//!   solved with w corrected by the rails' one-step compliance, and the step is corrected for
+//!   the load change (exact, the step being linear in the load). The wheel loads therefore match
+//!   the end-of-step rail, and the coupling has no stability limit of its own: evaluating the
+//!   Hertz law on the predicted rail instead (explicit) chattered without bound above
+//!   Δt ≈ 2×10⁻⁴ s at n_m = 120 and at 2×10⁻⁴ s with n_m = 240 — k_H ≈ 1.2×10⁹ N/m on a rail
+//!   whose one-step effective mass is ≈ 20 kg (`tests/sim_physics.rs` checks both).
 //!
-//! Accuracy: first order in Δt. Step convergence over the 001 sweep (README, "Time step and
-//! accuracy"; `tests/sim_physics.rs` asserts < 0.5 % at μ_w = 0.3, 4 Hz and μ_w = 0.2, 3 Hz):
-//! φ changes < 0.1 % when Δt = 1e-4 s halves, including the friction-controlled resonance band
-//! (2.7–3 Hz). That needs the centre-bowl friction implicit on both the bolster's and the car
-//! body's side (`src/wagon/implicit.rs`); with the car body's side explicit φ was 1–5 % low
-//! in the band at Δt = 1e-4 s.
+//! Accuracy: first order in Δt. Step convergence over the whole 001 sweep (README, "Time step
+//! and accuracy"; `tests/sim_physics.rs` asserts < 0.5 % at μ_w = 0.3, 4 Hz and μ_w = 0.2,
+//! 3 Hz): at the default Δt = 2×10⁻⁴ s, φ changes by at most 0.2 % (0.3 % over all eight
+//! wheels) when the step halves, and by at most 0.06 % (0.1 %) when 1×10⁻⁴ s halves, the
+//! friction-controlled resonance band (2.7–3 Hz) included. That needs the centre-bowl friction
+//! implicit on both the bolster's and the car body's side (`src/wagon/implicit.rs`); with the
+//! car body's side explicit φ was 1–5 % low in the band at Δt = 1e-4 s.
 
 use crate::analysis::WheelLoadStats;
-use crate::contact::hertz_load_n;
 use crate::error::SimulationError;
 use crate::irregularity::CosineDips;
+use crate::simulation::implicit_contact::ContactProblem;
 use crate::simulation::static_contact::WheelCompliance;
 use crate::track::{PointShape, Rail, TrackModel, TrackState, TrackStepper};
 use crate::wagon::layout::dof_name;
@@ -78,7 +84,6 @@ pub struct CoupledState {
 /// Scratch memory, allocated once.
 pub struct Workspace {
     stepper: TrackStepper,
-    q_pred: Vec<f64>,
     f_track: Vec<f64>,
     shapes: Vec<PointShape>,
     pub elements: ElementForces,
@@ -181,7 +186,6 @@ impl CoupledModel {
         let n = self.track.n_dof();
         Ok(Workspace {
             stepper: TrackStepper::new(&self.track, self.dt_s)?,
-            q_pred: vec![0.0; n],
             f_track: vec![0.0; n],
             shapes: (0..8).map(|_| self.track.point_shape()).collect(),
             elements: ElementForces::default(),
@@ -205,12 +209,8 @@ impl CoupledModel {
         }
         s.a.copy_from_slice(&a);
         let t_next = s.time_s + dt;
-        ws.stepper.predict(&s.track, &mut ws.q_pred);
         let xs = self.wheel_positions_m(t_next, &s.x);
         let z = self.wagon.wheel_contact_z_m(&s.x);
-        // Only vertical wheel loads act on the rails (fy = mx = 0), so only the vertical entries
-        // of the force vector are ever non-zero.
-        self.track.clear_vertical_loads(&mut ws.f_track);
         for i in 0..8 {
             // Left and right wheels of a wheelset share X unless the wheelset yaws: reuse the
             // mode shapes then (they cost n_m sines and cosines).
@@ -220,20 +220,38 @@ impl CoupledModel {
             } else {
                 self.track.shape_at(xs[i], &mut ws.shapes[i]);
             }
-            let shape = &ws.shapes[i];
-            let w_rail = self.track.rail_vertical_m(WHEEL_RAIL[i], shape, &ws.q_pred);
-            let delta = w_rail - self.irregularity.depth_at(xs[i]) - z[i];
-            s.loads_n[i] = hertz_load_n(self.c_h, delta);
-            self.track.add_point_load(
-                WHEEL_RAIL[i],
-                shape,
-                -s.loads_n[i],
-                0.0,
-                0.0,
-                &mut ws.f_track,
-            );
         }
+        // Trial step under the previous loads at the new wheel positions, then the contact
+        // solved with the rails' one-step compliance (`implicit_contact`), then the step.
+        let trial_loads = s.loads_n;
+        self.load_track(&trial_loads, ws);
         ws.stepper.step(&mut s.track, &ws.f_track);
+        let rail_trial: [f64; 8] = std::array::from_fn(|i| {
+            self.track
+                .rail_vertical_m(WHEEL_RAIL[i], &ws.shapes[i], &s.track.q)
+        });
+        let wheel: [f64; 8] = std::array::from_fn(|i| self.irregularity.depth_at(xs[i]) + z[i]);
+        let mut compliance = [[0.0; 8]; 8];
+        for i in 0..8 {
+            for j in (i..8).filter(|&j| WHEEL_RAIL[j] == WHEEL_RAIL[i]) {
+                let c = ws
+                    .stepper
+                    .vertical_step_compliance_m_per_n(&ws.shapes[i], &ws.shapes[j]);
+                compliance[i][j] = c;
+                compliance[j][i] = c;
+            }
+        }
+        s.loads_n = ContactProblem {
+            c_h: self.c_h,
+            rail_trial_m: &rail_trial,
+            trial_loads_n: &trial_loads,
+            wheel_m: &wheel,
+            compliance_m_per_n: &compliance,
+        }
+        .solve();
+        let load_change: [f64; 8] = std::array::from_fn(|i| s.loads_n[i] - trial_loads[i]);
+        self.load_track(&load_change, ws);
+        ws.stepper.add_load_response(&mut s.track, &ws.f_track);
         s.time_s = t_next;
         s.step += 1;
         if record {
@@ -252,6 +270,17 @@ impl CoupledModel {
             );
         }
         self.check_finite(s)
+    }
+
+    /// The track's generalised force vector under wheel loads `loads_n` at the wheels' shapes.
+    /// Only vertical wheel loads act on the rails (fy = mx = 0), so only the vertical entries of
+    /// the force vector are ever non-zero.
+    fn load_track(&self, loads_n: &[f64; 8], ws: &mut Workspace) {
+        self.track.clear_vertical_loads(&mut ws.f_track);
+        for (i, shape) in ws.shapes.iter().enumerate() {
+            self.track
+                .add_point_load(WHEEL_RAIL[i], shape, -loads_n[i], 0.0, 0.0, &mut ws.f_track);
+        }
     }
 
     /// Stop at once, with a diagnosis, when the state stops being finite or physical (a wagon

@@ -3,6 +3,7 @@
 
 pub mod case;
 pub mod coupled;
+pub mod implicit_contact;
 pub mod output;
 pub mod recorder;
 pub mod run;

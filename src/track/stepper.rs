@@ -20,8 +20,10 @@
 
 use super::aliased_step::AliasedStep;
 use super::model::TrackModel;
+use super::modes::PointShape;
 use super::supports::ChainLaw;
-use super::uncoupled_step::UncoupledStep;
+use super::supports::SupportField;
+use super::uncoupled_step::{UncoupledStep, pair_inverses};
 use crate::error::SimulationError;
 
 /// Modal displacement, velocity and acceleration of the track.
@@ -83,6 +85,11 @@ impl TrackState {
 pub struct TrackStepper {
     dt_s: f64,
     kernel: Kernel,
+    /// Per mode n, ∂w_n(t + Δt)/∂f_n: how the vertical modal displacement at the end of a step
+    /// answers the vertical modal load of that step ([`Self::vertical_step_compliance_m_per_n`]).
+    vertical_compliance: Vec<f64>,
+    /// Scratch state for [`Self::add_load_response`] on the aliased kernel.
+    response: TrackState,
 }
 
 /// Newmark coefficients of one step Δt: a0 = 4/Δt², a1 = 2/Δt, a2 = 4/Δt, and Δt/2.
@@ -121,19 +128,35 @@ impl TrackStepper {
             Some(k) => Kernel::Uncoupled(Box::new(k)),
             None => Kernel::Aliased(Box::new(AliasedStep::new(model, coefficients))),
         };
-        Ok(TrackStepper { dt_s, kernel })
+        let [vertical_compliance, _, _] =
+            pair_inverses(model, SupportField::Vertical, &coefficients);
+        Ok(TrackStepper {
+            dt_s,
+            kernel,
+            vertical_compliance,
+            response: TrackState::at_rest(model),
+        })
+    }
+
+    /// One-step compliance between two points of one rail, m/N: the change of the rail's
+    /// vertical displacement at `at` at the end of a step per newton of extra downward load at
+    /// `load` during that step, Σ_n sin(k_n·X_at)·c_n·sin(k_n·X_load) with c_n the Newmark
+    /// compliance of mode n (the displacement entry of the inverse of K + (4/Δt²)·M + seat,
+    /// `uncoupled_step::pair_inverses`). The step is linear in the load, so this is exact for
+    /// n_m < N_s (the rails and their modes are independent there); for n_m ≥ N_s it leaves out
+    /// the seats' coupling of aliased modes. The coupled run uses it to make the wheel–rail
+    /// contact implicit ([`crate::simulation::coupled`]). Points on different rails: 0.
+    pub fn vertical_step_compliance_m_per_n(&self, at: &PointShape, load: &PointShape) -> f64 {
+        at.sin
+            .iter()
+            .zip(&load.sin)
+            .zip(&self.vertical_compliance)
+            .map(|((a, b), c)| a * c * b)
+            .sum()
     }
 
     pub fn dt_s(&self) -> f64 {
         self.dt_s
-    }
-
-    /// Displacement predicted at t+dt from the current state (q + dt q̇ + dt²/2 q̈), into `out`.
-    pub fn predict(&self, st: &TrackState, out: &mut [f64]) {
-        let (dt, h) = (self.dt_s, 0.5 * self.dt_s * self.dt_s);
-        for (((o, q), v), a) in out.iter_mut().zip(&st.q).zip(&st.qd).zip(&st.qdd) {
-            *o = q + dt * v + h * a;
-        }
     }
 
     /// Advance one step with the generalized force at t+dt.
@@ -141,6 +164,33 @@ impl TrackStepper {
         match &mut self.kernel {
             Kernel::Uncoupled(k) => k.step(&mut st.q, &mut st.qd, &mut st.qdd, f_next),
             Kernel::Aliased(k) => k.step(&mut st.q, &mut st.qd, &mut st.qdd, f_next),
+        }
+    }
+
+    /// Correct a state just produced by [`Self::step`] for an extra load `df` in that step
+    /// (non-zero in vertical-displacement entries only, as wheel loads are): the result is what
+    /// the step would have given with f_next + df. The step is linear in the load; the
+    /// per-mode kernel adds the answer directly, the aliased kernel by stepping a state at rest
+    /// under df (from rest, the step returns exactly its answer to the load).
+    pub fn add_load_response(&mut self, st: &mut TrackState, df: &[f64]) {
+        match &mut self.kernel {
+            Kernel::Uncoupled(k) => {
+                k.add_vertical_load_response(&mut st.q, &mut st.qd, &mut st.qdd, df)
+            }
+            Kernel::Aliased(k) => {
+                let r = &mut self.response;
+                for v in [&mut r.q, &mut r.qd, &mut r.qdd] {
+                    v.iter_mut().for_each(|x| *x = 0.0);
+                }
+                k.step(&mut r.q, &mut r.qd, &mut r.qdd, df);
+                for (s, d) in [
+                    (&mut st.q, &r.q),
+                    (&mut st.qd, &r.qd),
+                    (&mut st.qdd, &r.qdd),
+                ] {
+                    s.iter_mut().zip(d.iter()).for_each(|(s, d)| *s += d);
+                }
+            }
         }
     }
 }

@@ -11,7 +11,7 @@
 
 use super::model::TrackModel;
 use super::stepper::{NewmarkCoefficients, Seat, condensed_seat, quiescent};
-use super::supports::{CHI, PHI, PSI, SupportField, dof};
+use super::supports::{CHI, ChainLaw, PHI, PSI, SupportField, dof};
 
 /// Folded inverses of the bending pairs of one plane, per mode, and their (uniform) masses.
 #[derive(Debug, Clone)]
@@ -43,33 +43,11 @@ impl UncoupledStep {
         if p.track.modes >= p.track.sleeper_spacings {
             return None;
         }
-        let layout = model.supports();
         let blocks = model.mode_blocks();
-        let law_of = |field: SupportField| {
-            layout
-                .chains
-                .iter()
-                .find(|ch| ch.field == field && ch.rail == 0)
-                .map(|ch| ch.law)
-                .expect("n_m >= 1 gives every field a chain")
-        };
         let pair = |field: SupportField, slope: usize| {
-            let law = law_of(field);
-            let (gamma, sleeper) = condensed_seat(&law, &c);
-            let (mut inv00, mut inv01, mut inv11) = (Vec::new(), Vec::new(), Vec::new());
-            for b in blocks {
-                let bp = if field == SupportField::Vertical {
-                    &b.vertical
-                } else {
-                    &b.lateral
-                };
-                let a00 = bp.k_ww + c.a0 * bp.m_w + gamma;
-                let a11 = bp.k_rr + c.a0 * bp.m_r;
-                let det = a00 * a11 - bp.k_wr * bp.k_wr;
-                inv00.push(a11 / det);
-                inv01.push(-bp.k_wr / det);
-                inv11.push(a00 / det);
-            }
+            let law = chain_law(model, field);
+            let (_, sleeper) = condensed_seat(&law, &c);
+            let [inv00, inv01, inv11] = pair_inverses(model, field, &c);
             let b0 = if field == SupportField::Vertical {
                 &blocks[0].vertical
             } else {
@@ -93,7 +71,7 @@ impl UncoupledStep {
             pair(SupportField::Vertical, PSI),
             pair(SupportField::Lateral, CHI),
         ];
-        let tl = law_of(SupportField::Torsion);
+        let tl = chain_law(model, SupportField::Torsion);
         let gamma_t = tl.k1 + c.a1 * tl.c1;
         let torsion_inv = blocks
             .iter()
@@ -107,6 +85,50 @@ impl UncoupledStep {
             torsion_m: blocks[0].torsion_m,
             torsion_c1: tl.c1,
         })
+    }
+
+    /// Add to a state just stepped the step's answer to an extra vertical load `df` (only its
+    /// vertical-displacement entries are read). The step is linear in the load: the new
+    /// displacement changes by Δx = A⁻¹·Δf (the vertical pair's inverse, and Δz = r1·Δx_w for
+    /// a sleeper), and the Newmark update turns that into Δq̈ = a0·Δx, Δq̇ = (Δt/2)·a0·Δx —
+    /// exactly what stepping again with the full load would give, for a fraction of a step.
+    pub(crate) fn add_vertical_load_response(
+        &self,
+        q: &mut [f64],
+        qd: &mut [f64],
+        qdd: &mut [f64],
+        df: &[f64],
+    ) {
+        let n = self.modes;
+        let NewmarkCoefficients { a0, half_dt, .. } = self.c;
+        let k = &self.pairs[0];
+        let (i00, i01) = (&k.inv00[..n], &k.inv01[..n]);
+        // (Δq, Δq̇, Δq̈) = (1, (Δt/2)·a0, a0)·Δx.
+        let factors = [1.0, half_dt * a0, a0];
+        for rail in 0..2 {
+            let (w, r) = (dof(n, 0, rail, k.field), dof(n, 0, rail, k.slope));
+            let dfw = &df[w..w + n];
+            for (v, factor) in [&mut *q, &mut *qd, &mut *qdd].into_iter().zip(factors) {
+                match k.seat.sleeper {
+                    None => {
+                        let [xw, xr] = disjoint(v, [w, r], n);
+                        for i in 0..n {
+                            xw[i] += factor * i00[i] * dfw[i];
+                            xr[i] += factor * i01[i] * dfw[i];
+                        }
+                    }
+                    Some(sl) => {
+                        let [xw, xr, xz] = disjoint(v, [w, r, sl.first_dof + rail * n], n);
+                        for i in 0..n {
+                            let dxw = factor * i00[i] * dfw[i];
+                            xw[i] += dxw;
+                            xr[i] += factor * i01[i] * dfw[i];
+                            xz[i] += sl.r1 * dxw;
+                        }
+                    }
+                }
+            }
+        }
     }
 
     /// One step: state (q, q̇, q̈) at t → t + Δt under the generalized force `f` at t + Δt.
@@ -211,6 +233,44 @@ impl UncoupledStep {
             }
         }
     }
+}
+
+/// The seat law of one field (the same on every seat and both rails).
+fn chain_law(model: &TrackModel, field: SupportField) -> ChainLaw {
+    model
+        .supports()
+        .chains
+        .iter()
+        .find(|ch| ch.field == field && ch.rail == 0)
+        .map(|ch| ch.law)
+        .expect("n_m >= 1 gives every field a chain")
+}
+
+/// Per mode, the inverse [inv00, inv01, inv11] of the symmetric 2×2 Newmark matrix of one
+/// bending pair (displacement, rotation) of `field`, K + a0·M with the condensed seat γ
+/// (module doc) on the displacement diagonal. Exact for n_m < N_s, where the seats couple no
+/// two modes; for n_m ≥ N_s it is the diagonal (σ = +1) part of the aliased system.
+pub(super) fn pair_inverses(
+    model: &TrackModel,
+    field: SupportField,
+    c: &NewmarkCoefficients,
+) -> [Vec<f64>; 3] {
+    let (gamma, _) = condensed_seat(&chain_law(model, field), c);
+    let mut inv: [Vec<f64>; 3] = Default::default();
+    for b in model.mode_blocks() {
+        let bp = if field == SupportField::Vertical {
+            &b.vertical
+        } else {
+            &b.lateral
+        };
+        let a00 = bp.k_ww + c.a0 * bp.m_w + gamma;
+        let a11 = bp.k_rr + c.a0 * bp.m_r;
+        let det = a00 * a11 - bp.k_wr * bp.k_wr;
+        inv[0].push(a11 / det);
+        inv[1].push(-bp.k_wr / det);
+        inv[2].push(a00 / det);
+    }
+    inv
 }
 
 /// `N` disjoint slices of length `n` starting at `starts` (the field ranges of one group never

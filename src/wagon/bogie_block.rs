@@ -45,8 +45,7 @@ impl BogieMatrix {
 
     /// A −= u·wᵀ, with u and w over (bolster DOF, DOF of sideframe `side` ∈ {0, 1}).
     pub fn subtract_outer(&mut self, side: usize, u: &Vec12, w: &Vec12) {
-        let half = |v: &Vec12, h: usize| -> [f64; 6] { std::array::from_fn(|i| v[6 * h + i]) };
-        let (ub, us, wb, ws) = (half(u, 0), half(u, 1), half(w, 0), half(w, 1));
+        let ((ub, us), (wb, ws)) = (halves(u), halves(w));
         subtract_outer6(&mut self.bolster, &ub, &wb);
         subtract_outer6(&mut self.bolster_sideframe[side], &ub, &ws);
         subtract_outer6(&mut self.sideframe_bolster[side], &us, &wb);
@@ -54,12 +53,8 @@ impl BogieMatrix {
     }
 
     /// B −= u·wᵀ on the bolster block alone.
-    pub fn subtract_bolster_outer(&mut self, u: &Vec6, w: &Vec6) {
-        subtract_outer6(
-            &mut self.bolster,
-            &std::array::from_fn(|i| u[i]),
-            &std::array::from_fn(|i| w[i]),
-        );
+    pub fn subtract_bolster_outer(&mut self, u: &[f64; 6], w: &[f64; 6]) {
+        subtract_outer6(&mut self.bolster, u, w);
     }
 
     /// Solve A·x = r and A·Y = [G; 0; 0], r and x split as (bolster, left sideframe, right
@@ -107,8 +102,16 @@ impl BogieMatrix {
     }
 }
 
+/// The two 6-DOF halves of a vector over two bodies.
+pub fn halves(v: &Vec12) -> ([f64; 6], [f64; 6]) {
+    (
+        std::array::from_fn(|i| v[i]),
+        std::array::from_fn(|i| v[6 + i]),
+    )
+}
+
 /// a −= u·wᵀ for a 6×6 block (column-major storage: a[6j + i] = a_ij).
-fn subtract_outer6(a: &mut Block6, u: &[f64; 6], w: &[f64; 6]) {
+pub fn subtract_outer6(a: &mut Block6, u: &[f64; 6], w: &[f64; 6]) {
     let a: &mut [f64; 36] = a
         .as_mut_slice()
         .try_into()
@@ -187,7 +190,7 @@ mod tests {
             }
         }
         let u6 = Vec6::from_fn(|i, _| 0.2 * i as f64);
-        blocks.subtract_bolster_outer(&u6, &u6);
+        blocks.subtract_bolster_outer(&u6.into(), &u6.into());
         for i in 0..6 {
             for j in 0..6 {
                 full[(i, j)] -= u6[i] * u6[j];

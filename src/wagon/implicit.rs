@@ -43,7 +43,7 @@
 //! response at Δt = 1e-5 s against an explicit reference at 3.4 µs); the step is then bounded by
 //! the stiff springs, [`Wagon::stabilised_step_limit_s`] ≈ 0.5 ms on rigid rails.
 
-use crate::wagon::bogie_block::{Block6, BogieMatrix, Vec6, solve6};
+use crate::wagon::bogie_block::{Block6, BogieMatrix, Vec6, halves, solve6, subtract_outer6};
 use crate::wagon::kinematics::Kinematics;
 use crate::wagon::layout::{self, N_DOF, N_WHEELS};
 use crate::wagon::model::{ElementForces, Wagon};
@@ -155,13 +155,12 @@ impl Wagon {
                     .filter(|b| b.link.partner == Some(bodies[0]))
                 {
                     bowl.damping_coupling(k, |u, w| {
-                        let u = u * h;
-                        let (uc, ub) = (u.fixed_rows::<6>(0), u.fixed_rows::<6>(6));
-                        let (wc, wb) = (w.fixed_rows::<6>(0), w.fixed_rows::<6>(6));
-                        schur -= uc * wc.transpose();
-                        e -= uc * wb.transpose();
-                        f -= ub * wc.transpose();
-                        m.subtract_bolster_outer(&ub.into_owned(), &wb.into_owned());
+                        let (uc, ub) = halves(&(u * h));
+                        let (wc, wb) = halves(w);
+                        subtract_outer6(&mut schur, &uc, &wc);
+                        subtract_outer6(&mut e, &uc, &wb);
+                        subtract_outer6(&mut f, &ub, &wc);
+                        m.subtract_bolster_outer(&ub, &wb);
                     });
                 }
             }

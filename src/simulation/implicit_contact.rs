@@ -1,0 +1,177 @@
+//! The eight Hertz contacts of a step solved together with the rails' answer to them.
+//!
+//! Over one step the rail is linear (Newmark, [`crate::track::TrackStepper`]), so the rail's
+//! vertical displacement under wheel i at the end of the step is
+//!
+//!   w_i = w0_i − Σ_j C_ij·(F_j − F0_j),
+//!
+//! w0 the displacement the step gives under the trial loads F0 (the previous step's), C the
+//! one-step compliance ([`crate::track::TrackStepper::vertical_step_compliance_m_per_n`]). The
+//! contact of 001 eq. 6 then asks for
+//!
+//!   F_i = C_H·max(δ_i, 0)^{3/2},   δ_i = w_i − r_i − z_i
+//!
+//! (r the irregularity, z the wheel's contact point). Solving this instead of evaluating the
+//! Hertz law on a predicted rail removes the explicit coupling's stability limit
+//! k_H·C_ii < O(1): the stiff contact (k_H ≈ 1.2×10⁹ N/m) on the rail's small one-step
+//! effective mass (≈ 20 kg at Δt = 2×10⁻⁴ s, n_m = 120; less for more modes) made the explicit
+//! coupling ring without bound above Δt ≈ 2×10⁻⁴ s, or at Δt = 2×10⁻⁴ s with n_m = 240.
+//!
+//! Solution: nonlinear Gauss–Seidel over the wheels (the compliance between wheels, 1.7 m and
+//! more apart, is a small fraction of a wheel's own), each wheel by Newton on
+//! h(δ) = δ + C_ii·C_H·δ^{3/2} − a = 0, which is increasing and convex for δ > 0, so Newton
+//! converges monotonically once right of the root (the root lies in (0, a]); a ≤ 0 is lift-off,
+//! F = 0.
+
+use crate::contact::hertz_load_n;
+
+/// Relative change of the loads between two sweeps below which the solve stops.
+const TOLERANCE: f64 = 1e-12;
+/// Sweeps allowed; the wheels are weakly coupled, so a handful is the rule.
+const MAX_SWEEPS: usize = 50;
+
+/// The contact problem of one step (module doc), per wheel.
+pub struct ContactProblem<'a> {
+    pub c_h: f64,
+    /// Rail displacement under the trial loads, m (z up).
+    pub rail_trial_m: &'a [f64; 8],
+    /// The trial loads F0, N.
+    pub trial_loads_n: &'a [f64; 8],
+    /// Irregularity depth plus wheel contact-point displacement, r_i + z_i, m.
+    pub wheel_m: &'a [f64; 8],
+    /// One-step compliance C_ij, m/N (0 between wheels on different rails).
+    pub compliance_m_per_n: &'a [[f64; 8]; 8],
+}
+
+impl ContactProblem<'_> {
+    /// The loads F solving the step's contact equations (module doc), N ≥ 0.
+    pub fn solve(&self) -> [f64; 8] {
+        let mut loads = *self.trial_loads_n;
+        // Newton starts: a (first sweep), then each wheel's last approach.
+        let mut approach = [0.0; 8];
+        for _ in 0..MAX_SWEEPS {
+            let mut change: f64 = 0.0;
+            let mut scale: f64 = 0.0;
+            for i in 0..8 {
+                let coupled: f64 = (0..8)
+                    .filter(|&j| j != i)
+                    .map(|j| self.compliance_m_per_n[i][j] * (loads[j] - self.trial_loads_n[j]))
+                    .sum();
+                let c = self.compliance_m_per_n[i][i];
+                // δ_i = a − c·F_i.
+                let a =
+                    self.rail_trial_m[i] + c * self.trial_loads_n[i] - coupled - self.wheel_m[i];
+                approach[i] = self.wheel_approach_m(a, c, approach[i]);
+                let f = hertz_load_n(self.c_h, approach[i]);
+                change = change.max((f - loads[i]).abs());
+                scale = scale.max(f.abs());
+                loads[i] = f;
+            }
+            if change <= TOLERANCE * scale {
+                break;
+            }
+        }
+        loads
+    }
+
+    /// One wheel: the approach δ with F = C_H·max(δ, 0)^{3/2}, δ = a − c·F, by Newton on δ
+    /// (module doc) from `start` (a start left of the root is carried past it by the first step,
+    /// h being convex; from there the iterates fall monotonically). 0 for lift-off (a ≤ 0).
+    fn wheel_approach_m(&self, a: f64, c: f64, start: f64) -> f64 {
+        if a <= 0.0 {
+            return 0.0;
+        }
+        let mut delta = if start > 0.0 && start < a { start } else { a };
+        for _ in 0..60 {
+            let root = delta.sqrt();
+            let h = delta + c * self.c_h * delta * root - a;
+            let next = delta - h / (1.0 + 1.5 * c * self.c_h * root);
+            let converged = (next - delta).abs() <= 1e-14 * delta;
+            delta = next.clamp(f64::MIN_POSITIVE, a);
+            if converged {
+                break;
+            }
+        }
+        delta
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const C_H: f64 = 0.87e11;
+
+    /// One wheel on a compliant rail: the load satisfies F = C_H·(a − c·F)^{3/2} to rounding,
+    /// lies between 0 and the rigid-rail load C_H·a^{3/2}, and is 0 once the wheel lifts off.
+    #[test]
+    fn a_single_wheel_satisfies_the_hertz_law_on_the_compliant_rail() {
+        let c = 1.0 / 2e8;
+        for a in [1e-5, 1e-4, 5e-4] {
+            let mut compliance = [[0.0; 8]; 8];
+            compliance[0][0] = c;
+            let rail = [a, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+            let problem = ContactProblem {
+                c_h: C_H,
+                rail_trial_m: &rail,
+                trial_loads_n: &[0.0; 8],
+                wheel_m: &[0.0; 8],
+                compliance_m_per_n: &compliance,
+            };
+            let f = problem.solve()[0];
+            let residual = f - hertz_load_n(C_H, a - c * f);
+            // Newton to convergence on δ: rounding of F (≤ 1e6 N) only.
+            assert!(
+                residual.abs() < 1e-6 * f,
+                "a = {a}: F = {f}, residual {residual}"
+            );
+            assert!(f > 0.0 && f < hertz_load_n(C_H, a));
+        }
+        let problem = ContactProblem {
+            c_h: C_H,
+            rail_trial_m: &[-1e-4; 8],
+            trial_loads_n: &[5e4; 8],
+            wheel_m: &[0.0; 8],
+            compliance_m_per_n: &[[0.0; 8]; 8],
+        };
+        assert_eq!(problem.solve(), [0.0; 8]);
+    }
+
+    /// Two coupled wheels: the Gauss–Seidel solution satisfies both equations with the
+    /// cross-compliance, and it differs from the uncoupled one (so the coupling is used).
+    #[test]
+    fn coupled_wheels_satisfy_both_contact_equations() {
+        let mut compliance = [[0.0; 8]; 8];
+        compliance[0][0] = 5e-9;
+        compliance[2][2] = 5e-9;
+        compliance[0][2] = 1e-9;
+        compliance[2][0] = 1e-9;
+        let rail = [2e-4, 0.0, 1.5e-4, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let trial = [6e4, 0.0, 6e4, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let problem = ContactProblem {
+            c_h: C_H,
+            rail_trial_m: &rail,
+            trial_loads_n: &trial,
+            wheel_m: &[0.0; 8],
+            compliance_m_per_n: &compliance,
+        };
+        let f = problem.solve();
+        for (i, j) in [(0, 2), (2, 0)] {
+            let delta = rail[i]
+                - compliance[i][i] * (f[i] - trial[i])
+                - compliance[i][j] * (f[j] - trial[j]);
+            let residual = f[i] - hertz_load_n(C_H, delta);
+            // Stopped at a relative load change of 1e-12 per sweep: residual ≲ 1e-6 N.
+            assert!(residual.abs() < 1e-5, "wheel {i}: residual {residual} N");
+        }
+        let mut uncoupled = compliance;
+        uncoupled[0][2] = 0.0;
+        uncoupled[2][0] = 0.0;
+        let f_uncoupled = ContactProblem {
+            compliance_m_per_n: &uncoupled,
+            ..problem
+        }
+        .solve();
+        assert!((f[0] - f_uncoupled[0]).abs() > 1.0);
+    }
+}
