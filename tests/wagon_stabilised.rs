@@ -176,4 +176,17 @@ fn implicit_accelerations_solve_the_linearised_equations() {
     );
     assert!(r2 < 0.2 * lin2, "residual {r2} N vs implicit term {lin2} N");
     assert!(r1 / r2 > 3.2, "order: residual {r1} N at h, {r2} N at h/2");
+    // The viscously damped variant has no wedges, whose remainder dominates above: here the
+    // bowls', dampers' and creep's terms are seen alone (leaving the car body out of the bowl
+    // coupling gives 28 % of h·C·a and an order of 2 in this check; correct terms 2.7 % and 4).
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/data/sun_cole_2006_wagon_viscous.toml"
+    );
+    let viscous = Wagon::new(&WagonParams::load(Path::new(path)).unwrap()).unwrap();
+    let (r1, _, _) = residual(&viscous, 2.5e-7);
+    let (r2, lin2, _) = residual(&viscous, 1.25e-7);
+    assert!(lin2 > 10.0, "viscous: h·C·a = {lin2} N");
+    assert!(r2 < 0.1 * lin2, "viscous: residual {r2} N vs {lin2} N");
+    assert!(r1 / r2 > 3.2, "viscous order: {r1} N at h, {r2} N at h/2");
 }

@@ -19,8 +19,11 @@
 //!   ([`crate::simulation::implicit_contact`]): the track is stepped under the previous loads
 //!   at the new wheel positions, the eight Hertz equations F = C_H·max(w − r − z, 0)^{3/2} are
 //!   solved with w corrected by the rails' one-step compliance, and the step is corrected for
-//!   the load change (exact, the step being linear in the load). The wheel loads therefore match
-//!   the end-of-step rail, and the coupling has no stability limit of its own: evaluating the
+//!   the load change (exact, the step being linear in the load). For n_m < N_s (001's 120 modes
+//!   on 146 spans) the compliance is exact and the wheel loads match the end-of-step rail; for
+//!   n_m ≥ N_s it leaves out the seats' coupling of aliased modes (its diagonal is 2–5 % low
+//!   there), so a small explicit remainder k_H·ΔC ≈ 0.02 is left. Either way the coupling has
+//!   no stability limit of its own: evaluating the
 //!   Hertz law on the predicted rail instead (explicit) chattered without bound above
 //!   Δt ≈ 2×10⁻⁴ s at n_m = 120 and at 2×10⁻⁴ s with n_m = 240 — k_H ≈ 1.2×10⁹ N/m on a rail
 //!   whose one-step effective mass is ≈ 20 kg (`tests/sim_physics.rs` checks both).

@@ -44,7 +44,8 @@ pub struct ContactProblem<'a> {
 }
 
 impl ContactProblem<'_> {
-    /// The loads F solving the step's contact equations (module doc), N ≥ 0.
+    /// The loads F solving the step's contact equations (module doc), N ≥ 0; all NaN if an
+    /// input is not finite.
     pub fn solve(&self) -> [f64; 8] {
         let mut loads = *self.trial_loads_n;
         // Newton starts: a (first sweep), then each wheel's last approach.
@@ -61,6 +62,11 @@ impl ContactProblem<'_> {
                 // δ_i = a − c·F_i.
                 let a =
                     self.rail_trial_m[i] + c * self.trial_loads_n[i] - coupled - self.wheel_m[i];
+                if !a.is_finite() {
+                    // A non-finite rail or wheel state: report it as a non-finite load (the
+                    // coupled run's finite check stops with a diagnosis), not as a lift-off.
+                    return [f64::NAN; 8];
+                }
                 approach[i] = self.wheel_approach_m(a, c, approach[i]);
                 let f = hertz_load_n(self.c_h, approach[i]);
                 change = change.max((f - loads[i]).abs());
@@ -135,6 +141,21 @@ mod tests {
             compliance_m_per_n: &[[0.0; 8]; 8],
         };
         assert_eq!(problem.solve(), [0.0; 8]);
+    }
+
+    /// A non-finite rail state must not pass as a lifted wheel.
+    #[test]
+    fn a_non_finite_rail_gives_non_finite_loads() {
+        let mut rail = [1e-4; 8];
+        rail[3] = f64::NAN;
+        let problem = ContactProblem {
+            c_h: C_H,
+            rail_trial_m: &rail,
+            trial_loads_n: &[5e4; 8],
+            wheel_m: &[0.0; 8],
+            compliance_m_per_n: &[[0.0; 8]; 8],
+        };
+        assert!(problem.solve().iter().all(|f| f.is_nan()));
     }
 
     /// Two coupled wheels: the Gauss–Seidel solution satisfies both equations with the
