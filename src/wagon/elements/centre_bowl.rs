@@ -51,7 +51,6 @@ impl CentreBowlContact {
     /// velocity explicit in it made φ several per cent low at Δt = 1e-4 s in the
     /// friction-controlled band ([`crate::wagon::implicit`]).
     pub fn damping_coupling(&self, k: &Kinematics, mut add: impl FnMut(&Vec12, &Vec12)) {
-        let bolster = self.link.partner.expect("centre bowl has a bolster");
         let m = self.link.motion(k);
         let normal = self.vertical_stiffness_n_per_m * (-m.displacement.z).max(0.0);
         if normal == 0.0 {
@@ -65,18 +64,10 @@ impl CentreBowlContact {
         if slopes == [0.0, 0.0] {
             return;
         }
-        let j_car = k.point_jacobian(self.link.body, &self.link.point);
-        let j_bolster = k.point_jacobian(bolster, &self.link.point);
-        for (row, slope) in slopes.into_iter().enumerate() {
+        let rows = self.link.relative_jacobian_rows(k);
+        for (j, slope) in rows.iter().zip(slopes) {
             if slope != 0.0 {
-                let j = Vec12::from_fn(|i, _| {
-                    if i < 6 {
-                        j_car[(row, i)]
-                    } else {
-                        -j_bolster[(row, i - 6)]
-                    }
-                });
-                add(&(j * (-normal * slope)), &j);
+                add(&(j * (-normal * slope)), j);
             }
         }
     }

@@ -67,6 +67,21 @@ impl Link {
         self.motion(k).velocity
     }
 
+    /// Rows x, y, z of the relative point Jacobian J_rel = [J_body, −J_partner] over (body DOF,
+    /// partner DOF), so that the relative velocity is Δ̇ = J_rel·ẋ (the partner half is zero
+    /// without a partner).
+    pub fn relative_jacobian_rows(&self, k: &Kinematics) -> [Vec12; 3] {
+        let jb = k.point_jacobian(self.body, &self.point);
+        let jp = self.partner.map(|p| k.point_jacobian(p, &self.point));
+        std::array::from_fn(|row| {
+            Vec12::from_fn(|i, _| match (i < 6, &jp) {
+                (true, _) => jb[(row, i)],
+                (false, Some(jp)) => -jp[(row, i - 6)],
+                (false, None) => 0.0,
+            })
+        })
+    }
+
     /// Apply f to `body` and −f to `partner`.
     pub fn apply(&self, k: &Kinematics, out: &mut [f64], f: &Vector3<f64>) {
         self.apply_with(k, &self.motion(k), out, f);
@@ -114,28 +129,15 @@ impl LinearSpringDamper {
         f
     }
 
-    /// ∂Q/∂ẋ of the damper over (body DOF, partner DOF), −J_relᵀ·C·J_rel with
-    /// J_rel = [J_body, −J_partner] (the partner half is zero without a partner), as three
-    /// outer products u·wᵀ passed to `add`: u = −c_i·j_i, w = j_i for each row j_i of J_rel.
+    /// ∂Q/∂ẋ of the damper over (body DOF, partner DOF), −J_relᵀ·C·J_rel with J_rel the
+    /// relative point Jacobian ([`Link::relative_jacobian_rows`]), as outer products u·wᵀ
+    /// passed to `add`: u = −c_i·j_i, w = j_i for each row j_i of J_rel with c_i ≠ 0.
     pub fn damping_coupling(&self, k: &Kinematics, mut add: impl FnMut(&Vec12, &Vec12)) {
-        let jb = k.point_jacobian(self.link.body, &self.link.point);
-        let jp = self
-            .link
-            .partner
-            .map(|p| k.point_jacobian(p, &self.link.point));
-        for i in 0..3 {
-            let c = self.damping_n_s_per_m[i];
-            if c == 0.0 {
-                continue;
+        let rows = self.link.relative_jacobian_rows(k);
+        for (j, &c) in rows.iter().zip(self.damping_n_s_per_m.iter()) {
+            if c != 0.0 {
+                add(&(j * -c), j);
             }
-            let mut j = Vec12::zeros();
-            for col in 0..6 {
-                j[col] = jb[(i, col)];
-                if let Some(jp) = &jp {
-                    j[6 + col] = -jp[(i, col)];
-                }
-            }
-            add(&(j * -c), &j);
         }
     }
 
