@@ -32,14 +32,13 @@ pub struct BogieMatrix {
 }
 
 impl BogieMatrix {
-    /// The diagonal mass blocks of bolster and sideframes (kg, kg·m²).
-    pub fn diagonal(bolster: &[f64], sideframes: [&[f64]; 2]) -> Self {
-        let diag = |m: &[f64]| Block6::from_diagonal(&Vec6::from_column_slice(m));
+    /// The block-diagonal matrix of the bolster's and the sideframes' mass blocks.
+    pub fn diagonal(bolster: Block6, sideframes: [Block6; 2]) -> Self {
         Self {
-            bolster: diag(bolster),
+            bolster,
             bolster_sideframe: [Block6::zeros(); 2],
             sideframe_bolster: [Block6::zeros(); 2],
-            sideframe: [diag(sideframes[0]), diag(sideframes[1])],
+            sideframe: sideframes,
         }
     }
 
@@ -175,7 +174,9 @@ mod tests {
     #[test]
     fn arrowhead_solve_matches_the_general_lu() {
         let mass: Vec<f64> = (0..18).map(|i| 50.0 + i as f64).collect();
-        let mut blocks = BogieMatrix::diagonal(&mass[0..6], [&mass[6..12], &mass[12..18]]);
+        let diag =
+            |p: usize| Block6::from_diagonal(&Vec6::from_column_slice(&mass[6 * p..6 * p + 6]));
+        let mut blocks = BogieMatrix::diagonal(diag(0), [diag(1), diag(2)]);
         let mut full = SMatrix::<f64, 18, 18>::from_diagonal(&SVector::from_column_slice(&mass));
         let map = |side: usize, i: usize| if i < 6 { i } else { 6 * (side + 1) + i - 6 };
         for t in 0..6 {

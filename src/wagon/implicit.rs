@@ -104,11 +104,11 @@ impl Wagon {
         if h > 0.0 && speed_m_s > 0.0 {
             for n in 0..4 {
                 let b = layout::wheelset(n);
-                let mut m = Block6::from_diagonal(&Vec6::from_column_slice(
-                    &self.mass_diag()[6 * b..6 * b + 6],
-                ));
+                let mut m = self.mass_block(b);
                 for c in &self.tangential[2 * n..2 * n + 2] {
-                    c.damping_coupling(&k, speed_m_s, |u, w| m -= (u * h) * w.transpose());
+                    c.damping_coupling(&k, speed_m_s, |u, w| {
+                        subtract_outer6(&mut m, &(u * h).into(), &(*w).into())
+                    });
                 }
                 let rhs = Vec6::from_column_slice(&q[6 * b..6 * b + 6]);
                 let sol = solve6(m, rhs).unwrap_or_else(|| Vec6::repeat(f64::NAN));
@@ -139,9 +139,7 @@ impl Wagon {
     ) {
         let part = |b: usize| Vec6::from_column_slice(&q[6 * b..6 * b + 6]);
         let car = layout::CAR_BODY;
-        let mut schur = Block6::from_diagonal(&Vec6::from_column_slice(
-            &self.mass_diag()[6 * car..6 * car + 6],
-        ));
+        let mut schur = self.mass_block(car);
         let mut rhs_c = part(car);
         let mut solved = [([0; 3], [Vec6::zeros(); 3], [Block6::zeros(); 3]); 2];
         for (bogie, slot) in solved.iter_mut().enumerate() {
@@ -187,8 +185,10 @@ impl Wagon {
     /// the car body, is added by the caller.
     fn bogie_matrix(&self, k: &Kinematics, bogie: usize, h: f64) -> BogieMatrix {
         let bodies = bogie_bodies(bogie);
-        let mass = |b: usize| &self.mass_diag()[6 * b..6 * b + 6];
-        let mut m = BogieMatrix::diagonal(mass(bodies[0]), [mass(bodies[1]), mass(bodies[2])]);
+        let mut m = BogieMatrix::diagonal(
+            self.mass_block(bodies[0]),
+            [self.mass_block(bodies[1]), self.mass_block(bodies[2])],
+        );
         let side_of = |partner: Option<usize>| usize::from(partner != Some(bodies[1]));
         for wedge in self.wedges.iter().filter(|w| w.link.body == bodies[0]) {
             let side = side_of(wedge.link.partner);
@@ -201,6 +201,13 @@ impl Wagon {
             }
         }
         m
+    }
+
+    /// The diagonal 6×6 mass block of one body (kg, kg·m²).
+    fn mass_block(&self, body: usize) -> Block6 {
+        Block6::from_diagonal(&Vec6::from_column_slice(
+            &self.mass_diag()[6 * body..6 * body + 6],
+        ))
     }
 }
 
