@@ -2,8 +2,9 @@
 //! n_m = 120 (16.4 s simulated; real-time factor = 16.4 s / measured time), and half a second
 //! of it at n_m = 60, 120, 240, 480 Fourier modes per rail field (cost against n_m), and the
 //! whole passage again with the static correction (`track.static_correction`); and half a
-//! second at 2.7 Hz, μ_w = 0.2 with the default wedges and with face 2 switched
-//! (`wedge.face2 = "switched"`, issue #11: its cost against the default's).
+//! second at 2.7 Hz, μ_w = 0.2 with the default wedges, with face 2 switched
+//! (`wedge.face2 = "switched"`) and with 000's sech stick–slip law on the wedges and the centre
+//! bowls (issue #11: their cost against the default's).
 //! Run: `cargo bench --bench coupled_passage`.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
@@ -50,17 +51,29 @@ fn passage(c: &mut Criterion) {
     switched(c, root);
 }
 
-/// Half a second of the 001 passage at 2.7 Hz, μ_w = 0.2, n_m = 120, with the default wedges
-/// and with face 2 event-driven (the point of the README's cost figure).
+/// Half a second of the 001 passage at 2.7 Hz, μ_w = 0.2, n_m = 120, with the default wedges,
+/// with face 2 event-driven and with the sech law (B/A = 1.2, α = 50 s/m: 000 §2's defaults)
+/// on every wedge and both centre bowls (the points of the README's cost figures).
 fn switched(c: &mut Criterion, root: &Path) {
     let mut group = c.benchmark_group("coupled_half_second_2p7hz_mu0p2");
     group.sample_size(10);
-    for (name, extra) in [("default", None), ("face2_switched", Some("switched"))] {
+    let variants: [(&str, &[&str]); 3] = [
+        ("default", &[]),
+        ("face2_switched", &["wagon.wedge.face2=switched"]),
+        (
+            "sech_stick_slip",
+            &[
+                "wagon.wedge.friction_law=sech_stick_slip",
+                "wagon.centre_bowl.friction_law=sech_stick_slip",
+            ],
+        ),
+    ];
+    for (name, extra) in variants {
         let mut set = vec![
             "irregularity.frequency_hz=2.7".to_string(),
             "wedge.friction_coefficient=0.2".to_string(),
         ];
-        set.extend(extra.map(|law| format!("wagon.wedge.face2={law}")));
+        set.extend(extra.iter().map(|s| s.to_string()));
         let case = Case::load(&root.join("data/sun_cole_2006_case.toml"), &set).unwrap();
         let model = build_model_on(&case, &TrackParams::load(&case.track_path).unwrap()).unwrap();
         group.bench_with_input(BenchmarkId::from_parameter(name), &model, |b, m| {

@@ -139,3 +139,65 @@ fn planar_wedge_free_vibration_loses_energy() {
     );
     check_excess_above_static(&e, static_energy(&w), scheme_error);
 }
+
+/// The sech stick–slip law of 000 §2 and the adapter slide pairs (000 §2, Fig. 6) in the same
+/// free vibration: friction never adds energy per law (001 eq. 3, the sech law) and per
+/// element (wedge faces, centre bowls, adapter seats; the switched law has its own check in
+/// `tests/wagon_switched_friction.rs`). Each case is compared with itself with every friction
+/// switched off (`Wagon::with_friction_off`: the scheme's own energy error on the same
+/// wagon), started 5 mm to the side so that the bowls and the adapter seats slide as well.
+#[test]
+fn friction_never_adds_energy_per_law_and_element() {
+    use wagontrack::wagon::friction::FrictionLawName;
+    use wagontrack::wagon::params::AdapterSlide;
+    let base = wagon("sun_cole_2006_wagon.toml").params;
+    let sech = |p: &mut WagonParams| {
+        let wp = p.wedge.as_mut().unwrap();
+        // μ_k = 0.2: at 0.3 the tear-loose 0.36 would self-lock the wedge
+        // (tests/wagon_stick_slip.rs).
+        wp.friction_coefficient = 0.2;
+        wp.friction_law = FrictionLawName::SechStickSlip;
+        p.centre_bowl.friction_law = FrictionLawName::SechStickSlip;
+    };
+    let slide_pairs = |p: &mut WagonParams, law: FrictionLawName| {
+        p.adapter.longitudinal_lateral = AdapterSlide::PlanarFriction;
+        p.adapter.planar_friction.as_mut().unwrap().friction_law = law;
+        for stop in [
+            &mut p.stops.adapter_longitudinal,
+            &mut p.stops.adapter_lateral,
+        ] {
+            stop.as_mut().unwrap().active = true;
+        }
+    };
+    type Setup = Box<dyn Fn(&mut WagonParams)>;
+    let cases: [(&str, Setup); 3] = [
+        ("sech law on wedges and bowls", Box::new(sech)),
+        (
+            "adapter slide pairs, 001 eq. 3",
+            Box::new(move |p| slide_pairs(p, FrictionLawName::SmoothedCoulomb)),
+        ),
+        (
+            "adapter slide pairs and wedges, sech law",
+            Box::new(move |p| {
+                sech(p);
+                slide_pairs(p, FrictionLawName::SechStickSlip)
+            }),
+        ),
+    ];
+    for (name, setup) in cases {
+        let mut p = base.clone();
+        setup(&mut p);
+        let w = Wagon::new(&p).unwrap();
+        let dt = 1e-5;
+        let e = free_vibration_energy(&w, 0.6, dt, 0.005);
+        let conservative = free_vibration_energy(&w.with_friction_off(), 0.6, dt, 0.005);
+        let scheme_error = largest_rise(&conservative) + 1e-9 * e[0].abs();
+        let rise = largest_rise(&e);
+        println!("{name}: rise {rise} J, scheme error {scheme_error} J");
+        assert!(
+            rise <= scheme_error,
+            "{name}: energy rose by {rise} J (scheme error {scheme_error} J)"
+        );
+        check_excess_above_static(&e, static_energy(&w), scheme_error);
+    }
+}

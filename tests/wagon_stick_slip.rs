@@ -184,3 +184,33 @@ fn sech_law_is_selectable_per_wedge_and_for_the_centre_bowl() {
         );
     }
 }
+
+/// The sech law in the 001 passage converges in the step: the tiny case at 2.7 Hz, μ_w = 0.2,
+/// with the sech law on every wedge and both centre bowls, φ at the 001 case's 2e-4 s within
+/// 1 % of φ at 5e-5 s — the bound the switched faces meet (`wagon_switched_friction.rs`),
+/// five times the smoothed law's worst step error over the default sweep (0.21 %, README
+/// "Time step and accuracy"). The falling part of the law is a negative damping; taken into
+/// the implicit tangent it made this case 2.1 % high at 2e-4 s (and the full 001 passage
+/// with the sech bowls φ = 1.905 against 1.357), because implicit negative damping has a pole
+/// in its step growth factor (`Friction::implicit_slope_per_m_s`).
+#[test]
+fn sech_law_passage_converges_in_the_step() {
+    use wagontrack::analysis::passage::run_case;
+    use wagontrack::simulation::Case;
+    let phi = |dt: &str| {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/tiny_case.toml");
+        let set = [
+            "wagon.wedge.friction_law=sech_stick_slip".to_string(),
+            "wagon.centre_bowl.friction_law=sech_stick_slip".to_string(),
+            "irregularity.frequency_hz=2.7".to_string(),
+            format!("solver.time_step_s={dt}"),
+        ];
+        let case = Case::load(Path::new(path), &set).unwrap();
+        run_case(&case, &|_| {}).unwrap().phi()
+    };
+    let (coarse, fine) = (phi("2e-4"), phi("5e-5"));
+    assert!(
+        (coarse - fine).abs() <= 0.01 * fine,
+        "φ {coarse} at 2e-4 s vs {fine} at 5e-5 s"
+    );
+}

@@ -192,6 +192,25 @@ impl Friction {
         }
     }
 
+    /// The slope the linearly implicit wagon step takes as the element's damping
+    /// ([`crate::wagon::implicit`]), 1/(m/s): [`Self::slope_per_m_s`] wherever it is ≥ 0 (001
+    /// eq. 3 everywhere), 0 on the falling part of the sech law (ε < |V| ≲ 3/α, where friction
+    /// drops towards μ_k: a negative damping c = −N·μ′). The falling part stays in the force,
+    /// evaluated at the step's start, and so is explicit. Taken implicitly, a negative damping
+    /// gives the step the growth factor 1/(1 − h·c/m_eff), which has a pole at h·c/m_eff = 1:
+    /// on the 001 wagon the light bolster (365 kg, 6.5 kg·m² in pitch) under a centre bowl with
+    /// the sech law (N ≈ 0.24 MN per bowl) meets it at the default 2e-4 s, and the 2.7 Hz, μ_w = 0.2
+    /// passage then gave φ = 1.905 without diverging (1.357 at 2.5e-5 s). Explicitly the factor
+    /// is 1 + h·|c|/m_eff against the exact e^{h·|c|/m_eff}: no pole, the same first order.
+    /// The step-convergence study is in the README ("Stick–slip friction").
+    pub fn implicit_slope_per_m_s(&self, sliding_velocity_m_s: f64) -> f64 {
+        let slope = self.slope_per_m_s(sliding_velocity_m_s);
+        match self.law {
+            FrictionLaw::SechStickSlip(_) => slope.max(0.0),
+            FrictionLaw::SmoothedCoulomb | FrictionLaw::Switched { .. } => slope,
+        }
+    }
+
     /// Friction force on the body that slides at `sliding_velocity_m_s` relative to its partner
     /// under normal force `normal_n` (≥ 0): F = −μ_eff(V)·N, opposing V.
     pub fn force_n(&self, normal_n: f64, sliding_velocity_m_s: f64) -> f64 {
@@ -341,5 +360,25 @@ pub(crate) mod tests {
             );
             assert_eq!(f.slope_per_m_s(v), c.slope_per_m_s(v), "{v}");
         }
+    }
+    /// The implicit step's slope is the law's own wherever that is ≥ 0 (every speed of 001
+    /// eq. 3, the sech law's stick band) and 0 only on the sech law's falling part.
+    #[test]
+    fn implicit_slope_drops_only_the_falling_part() {
+        let (sech, c) = (sech_law(1.2), eq3());
+        let mut falling = 0;
+        for i in -3000..=3000 {
+            let v = i as f64 * 1e-4;
+            assert_eq!(c.implicit_slope_per_m_s(v), c.slope_per_m_s(v), "{v}");
+            let exact = sech.slope_per_m_s(v);
+            if exact < 0.0 {
+                falling += 1;
+                assert_eq!(sech.implicit_slope_per_m_s(v), 0.0, "{v}");
+            } else {
+                assert_eq!(sech.implicit_slope_per_m_s(v), exact, "{v}");
+            }
+        }
+        // ε < |V| ≤ 0.3 m/s falls: the sech term decays over ≈ 3/α = 0.06 m/s and beyond.
+        assert!(falling > 5000, "{falling}");
     }
 }

@@ -59,16 +59,17 @@ impl Friction {
     }
 
     /// −∂F/∂V of [`Self::planar_force_n`] per newton of normal force as its two eigenpairs
-    /// (module doc).
+    /// (module doc), as the implicit step takes it: along V̂ the law's slope without the sech
+    /// law's falling part ([`Friction::implicit_slope_per_m_s`]).
     pub fn planar_tangent(&self, v: [f64; 2]) -> [TangentPair; 2] {
         let speed = v[0].hypot(v[1]);
         if speed == 0.0 {
-            let s0 = self.slope_per_m_s(0.0);
+            let s0 = self.implicit_slope_per_m_s(0.0);
             return [(s0, [1.0, 0.0]), (s0, [0.0, 1.0])];
         }
         let e = [v[0] / speed, v[1] / speed];
         [
-            (self.slope_per_m_s(speed), e),
+            (self.implicit_slope_per_m_s(speed), e),
             (self.effective_coefficient(speed) / speed, [-e[1], e[0]]),
         ]
     }
@@ -95,8 +96,11 @@ mod tests {
         assert_eq!(eq3().planar_force_n(n, [0.0, 0.0]), [0.0; 2]);
     }
 
-    /// The tangent the implicit solve uses is the Jacobian of the planar friction: central
-    /// differences in both directions, inside and outside the ε band, for both laws.
+    /// The tangent the implicit solve uses is the Jacobian of the planar friction — central
+    /// differences in both directions, inside and outside the ε band, for both laws — with one
+    /// departure: on the sech law's falling part (|V| = 0.058 m/s here, μ′ < 0) its eigenvalue
+    /// along V̂ is 0 instead of μ′ ([`Friction::implicit_slope_per_m_s`]); the differences
+    /// are checked against the exact slope μ′ there, so the departure is only that one value.
     #[test]
     fn planar_tangent_is_the_jacobian_of_the_planar_friction() {
         let sech = Friction {
@@ -105,7 +109,10 @@ mod tests {
         };
         for law in [eq3(), sech] {
             for v in [[0.001, 0.002], [-0.004, 0.001], [0.05, -0.03], [0.0, 0.003]] {
-                let t = law.planar_tangent(v);
+                let mut t = law.planar_tangent(v);
+                let speed = v[0].hypot(v[1]);
+                assert_eq!(t[0].0, law.implicit_slope_per_m_s(speed));
+                t[0].0 = law.slope_per_m_s(speed);
                 let h = 1e-9;
                 for (c, dv) in [[h, 0.0], [0.0, h]].iter().enumerate() {
                     let f = |s: f64| law.planar_force_n(1.0, [v[0] + s * dv[0], v[1] + s * dv[1]]);
@@ -123,6 +130,8 @@ mod tests {
                 }
             }
         }
+        // The falling part is really there at the sech point (so the line above is tested).
+        assert!(sech.slope_per_m_s(0.05f64.hypot(0.03)) < -1e-3);
     }
 
     /// A block of mass m on a plane under normal force N, pushed by a constant in-plane force

@@ -85,8 +85,8 @@ impl CentreBowlContact {
         match self.directions {
             FrictionDirections::Independent => {
                 let slopes = [
-                    self.friction.slope_per_m_s(v.x),
-                    self.friction.slope_per_m_s(v.y),
+                    self.friction.implicit_slope_per_m_s(v.x),
+                    self.friction.implicit_slope_per_m_s(v.y),
                 ];
                 for (j, slope) in rows.iter().zip(slopes) {
                     if slope != 0.0 {

@@ -259,7 +259,10 @@ impl Wedge {
             Face2Friction::Saturated => {
                 // V_b = V_r − cos α·V_2, so ∂V_b/∂V_r = 1 and ∂V_b/∂V_2 = −cos α.
                 let v_b = m.v_r - self.cos_a * m.v_2;
-                let (slope1, slope2) = (f1.slope_per_m_s(v_b), f2.slope_per_m_s(v_b));
+                let (slope1, slope2) = (
+                    f1.implicit_slope_per_m_s(v_b),
+                    f2.implicit_slope_per_m_s(v_b),
+                );
                 FaceCoefficients {
                     mu1: f1.effective_coefficient(v_b),
                     mu2: -f2.effective_coefficient(v_b),
@@ -270,8 +273,8 @@ impl Wedge {
             Face2Friction::Sliding | Face2Friction::Switched => FaceCoefficients {
                 mu1: f1.effective_coefficient(m.v_r),
                 mu2: f2.effective_coefficient(m.v_2),
-                dmu1: [f1.slope_per_m_s(m.v_r), 0.0],
-                dmu2: [0.0, f2.slope_per_m_s(m.v_2)],
+                dmu1: [f1.implicit_slope_per_m_s(m.v_r), 0.0],
+                dmu2: [0.0, f2.implicit_slope_per_m_s(m.v_2)],
             },
         }
     }
@@ -296,7 +299,7 @@ impl Wedge {
         let (mu2, dmu2) = if saturated {
             // Face 2 has no lateral slip (the wedge moves laterally with the sideframe): its
             // saturated law stays the one-directional one on V_b = V_z.
-            let slope2 = f2.slope_per_m_s(v_z);
+            let slope2 = f2.implicit_slope_per_m_s(v_z);
             (
                 -f2.effective_coefficient(v_z),
                 [-slope2, -slope2 * dvz_dv2, 0.0],
@@ -304,7 +307,7 @@ impl Wedge {
         } else {
             (
                 f2.effective_coefficient(m.v_2),
-                [0.0, f2.slope_per_m_s(m.v_2), 0.0],
+                [0.0, f2.implicit_slope_per_m_s(m.v_2), 0.0],
             )
         };
         PlanarCoefficients {
