@@ -1,5 +1,6 @@
 //! `adapter.longitudinal_lateral = "planar_friction"` from the command line: the 001 passage
-//! runs with the slide pairs and writes its HDF5 with finite φ and ψ; missing or invalid
+//! runs with the slide pairs and writes its HDF5 with finite φ and ψ and the seats' friction
+//! memory; missing or invalid
 //! parameters are input errors naming the key and what is allowed.
 
 mod common;
@@ -43,6 +44,18 @@ fn the_001_passage_runs_with_the_slide_pairs() {
     let (loads, shape) = wagontrack::store::read_f64(&out_path, "time_history/wheel_load").unwrap();
     assert_eq!(shape[1], 8);
     assert!(loads.iter().all(|f| f.is_finite()), "wheel loads finite");
+    // The seats' friction memory is in the file, one value per adapter, and in the JSON: a
+    // seat that slides dissipates (work > 0; its law never pushes) and sticks part of the time.
+    let (work, shape) =
+        wagontrack::store::read_f64(&out_path, "summary/adapter_friction/work").unwrap();
+    assert_eq!(shape, vec![8]);
+    assert!(work.iter().all(|&w| w > 0.0), "seat work {work:?} J");
+    let (stick, _) =
+        wagontrack::store::read_f64(&out_path, "summary/adapter_friction/stick_time").unwrap();
+    assert!(stick.iter().all(|&t| t > 0.0), "stick time {stick:?} s");
+    let seats = json["adapter_seats"].as_array().expect("JSON seats");
+    assert_eq!(seats.len(), 8);
+    assert_eq!(seats[0]["work_j"].as_f64().unwrap(), work[0]);
 }
 
 fn run_with(sets: &[&str]) -> std::process::Output {

@@ -70,7 +70,7 @@ fn push_one_seat(
     for _ in 0..(t_end_s / dt).round() as usize {
         let k = Kinematics::new(&cg, &x, &v, &[0.0; N_DOF]);
         let mut q = [0.0; N_DOF];
-        friction = pair.apply(&k, &mut q);
+        friction = pair.apply(&k, &mut q).force_n;
         let mut a = [[M, 0.0], [0.0, M]];
         pair.damping_coupling(&k, |u, w| {
             for r in 0..2 {
@@ -357,4 +357,57 @@ fn implicit_accelerations_include_the_seat_friction_tangent() {
     // h = 0: the wedges' inertia only, direct block solves: rounding of forces of order the
     // weight (≈ 5e5 N; 1e-10 of it leaves a factor ~1e5 over the double-precision rounding).
     assert!(r0 < 1e-10 * w.total_weight_n(), "h = 0: residual {r0} N");
+}
+
+/// The seats' friction memory closes the energy balance of a free vibration on rigid rails
+/// (the four sideframes started from static at 0.5 m/s forward and 0.2 m/s to the side, so
+/// the seats slide in both directions, 0.3 s): the energy lost, E(0) − E(T), equals the
+/// friction work the element state records — wedge faces plus adapter seats — plus the
+/// dead-band stops' dashpot work. The centre bowls' friction, which the element state does not
+/// record, is switched off. The work is the rectangle rule P·Δt over the steps (first order,
+/// `wagon::element_state`), so the balance closes to O(Δt): its residual must be a small
+/// fraction of the work and halve with the step (asserted: below 0.75 of itself). A seat work
+/// that was missing, of the wrong sign or counted twice would leave ≈ 200 J open.
+#[test]
+fn seat_friction_work_closes_the_energy_balance() {
+    use wagontrack::wagon::rigid_rail::RigidRailRun;
+    let mut p = slide_wagon(FrictionLaw::SmoothedCoulomb, None).params;
+    p.centre_bowl.friction_coefficient = 0.0;
+    let w = Wagon::new(&p).unwrap();
+    let st = w.static_on_rigid_rails().unwrap();
+    // (E(0) − E(T) − recorded work, recorded seat work per seat), J.
+    let balance = |dt: f64| {
+        let mut run = RigidRailRun::from_static(&w, &st, dt, 0.0);
+        for s in 0..4 {
+            run.v[6 * layout::sideframe(s / 2, s % 2)] += 0.5;
+            run.v[6 * layout::sideframe(s / 2, s % 2) + 1] += 0.2;
+        }
+        let e0 = run.energy_j();
+        let mut stops_j = 0.0;
+        for _ in 0..(0.3 / dt).round() as usize {
+            run.step(&mut |_, _| {}, None).unwrap();
+            stops_j += dt * w.stop_dissipation_w(&run.x, &run.v);
+        }
+        let m = &run.elements;
+        let seats: Vec<f64> = m.adapter_seats.iter().map(|s| s.work_j).collect();
+        let work = m.wedge_work_j() + seats.iter().sum::<f64>() + stops_j;
+        println!(
+            "Δt {dt}: lost {} J, wedges {} J, seats {seats:?} J, stops {stops_j} J",
+            e0 - run.energy_j(),
+            m.wedge_work_j()
+        );
+        (e0 - run.energy_j() - work, seats)
+    };
+    let (coarse, seats) = balance(1e-5);
+    let (fine, _) = balance(5e-6);
+    let seats_j: f64 = seats.iter().sum();
+    assert!(seats.iter().all(|&s| s > 0.0), "{seats:?}");
+    assert!(
+        coarse.abs() < 1e-3 * seats_j,
+        "E(0) − E(T) − work = {coarse} J against {seats_j} J of seat work"
+    );
+    assert!(
+        fine.abs() < 0.75 * coarse.abs(),
+        "residual {coarse} J at 1e-5 s, {fine} J at 5e-6 s: not falling with the step"
+    );
 }

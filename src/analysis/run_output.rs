@@ -10,6 +10,7 @@ use crate::analysis::passage::RunResult;
 use crate::error::Result;
 use crate::simulation::case::Case;
 use crate::store::H5File;
+use crate::wagon::FrictionMemory;
 use crate::wagon::layout::WHEEL_NAMES;
 use serde_json::json;
 use std::path::Path;
@@ -69,17 +70,33 @@ pub fn write_summary(h5: &mut H5File, group: &str, r: &RunResult) -> Result<()> 
     Ok(())
 }
 
-/// The wedge faces' friction memory at the end of the run ([`crate::wagon::element_state`]):
-/// friction work, stick time and break-outs, each [wedge, face] (8 × 2; wedge 4·bogie + k − 1,
-/// face 1 on the bolster, face 2 on the sideframe column).
-fn write_wedge_friction(h5: &mut H5File, group: &str, r: &RunResult) -> Result<()> {
-    let faces = || r.elements.wedge_faces.iter().flatten();
-    let work: Vec<f64> = faces().map(|f| f.work_j).collect();
-    let stick: Vec<f64> = faces().map(|f| f.stick_time_s).collect();
-    let breakouts: Vec<f64> = faces().map(|f| f64::from(f.breakouts)).collect();
-    h5.dataset(&format!("{group}/work"), &work, &[8, 2], "J")?;
-    h5.dataset(&format!("{group}/stick_time"), &stick, &[8, 2], "s")?;
-    h5.dataset(&format!("{group}/breakouts"), &breakouts, &[8, 2], "1")?;
+/// Friction memory at the end of the run ([`crate::wagon::element_state`]) as three datasets
+/// of shape `shape`: friction work, stick time and break-outs.
+fn write_friction_memory(
+    h5: &mut H5File,
+    group: &str,
+    memory: &[FrictionMemory],
+    shape: &[usize],
+) -> Result<()> {
+    let work: Vec<f64> = memory.iter().map(|f| f.work_j).collect();
+    let stick: Vec<f64> = memory.iter().map(|f| f.stick_time_s).collect();
+    let breakouts: Vec<f64> = memory.iter().map(|f| f64::from(f.breakouts)).collect();
+    h5.dataset(&format!("{group}/work"), &work, shape, "J")?;
+    h5.dataset(&format!("{group}/stick_time"), &stick, shape, "s")?;
+    h5.dataset(&format!("{group}/breakouts"), &breakouts, shape, "1")?;
+    Ok(())
+}
+
+/// The wedge faces' friction memory, each [wedge, face] (8 × 2; wedge 4·bogie + k − 1, face 1
+/// on the bolster, face 2 on the sideframe column), and, with the adapter slide pairs, the
+/// seats' (8; 2·(wheelset − 1) + side).
+fn write_element_friction(h5: &mut H5File, r: &RunResult) -> Result<()> {
+    let faces: Vec<FrictionMemory> = r.elements.wedge_faces.iter().flatten().copied().collect();
+    write_friction_memory(h5, "summary/wedge_friction", &faces, &[8, 2])?;
+    if r.elements.has_adapter_seats() {
+        let seats = &r.elements.adapter_seats;
+        write_friction_memory(h5, "summary/adapter_friction", seats, &[seats.len()])?;
+    }
     Ok(())
 }
 
@@ -90,7 +107,7 @@ pub fn write_run(path: &Path, case: &Case, r: &RunResult) -> Result<()> {
     input_attributes(&mut h5, case);
     write_summary(&mut h5, "summary", r)?;
     h5.attr_f64("summary", "simulated_time_s", r.simulated_s);
-    write_wedge_friction(&mut h5, "summary/wedge_friction", r)?;
+    write_element_friction(&mut h5, r)?;
     if let Some(lateral) = LateralSummary::of(&r.histories, r.nadal_limit) {
         h5.attr_str("", "lateral_terms", &r.lateral_terms.join("\n"));
         lateral.write(&mut h5, "summary/lateral", &r.lateral_terms)?;
@@ -253,6 +270,12 @@ pub fn summary_json(case: &Case, r: &RunResult) -> serde_json::Value {
         for (key, value) in lateral.json(&r.lateral_terms) {
             map.insert(key.into(), value);
         }
+    }
+    if let (true, Some(map)) = (r.elements.has_adapter_seats(), summary.as_object_mut()) {
+        map.insert(
+            "adapter_seats".into(),
+            json!(r.elements.adapter_seats.as_slice()),
+        );
     }
     summary
 }

@@ -153,6 +153,6 @@ impl Vehicle<N_WHEELS> for Wagon {
     }
 
     fn advance_memory(&self, evaluation: &ElementForces, dt_s: f64, memory: &mut ElementState) {
-        self.advance_element_state(&evaluation.wedge, dt_s, memory);
+        self.advance_element_state(evaluation, dt_s, memory);
     }
 }

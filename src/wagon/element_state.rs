@@ -2,6 +2,10 @@
 //! friction work each wedge face has done, the time it has spent sticking and how often it
 //! broke loose (docs/MODEL.md §7, "Element state").
 //!
+//! The adapter seats' slide pairs (`adapter.longitudinal_lateral = "planar_friction"`, 000 §2,
+//! Fig. 6) keep the same memory per seat: friction work (the adapter wear 000 attributes to
+//! the seats' dry friction), time in the law's stick band |V| < ε and break-outs.
+//!
 //! The state is part of the integrated state of a run (the coupled run's
 //! `CoupledState::elements`, the rigid-rail run's `RigidRailRun::elements`) and is advanced
 //! once per accepted step, in the last stage of [`crate::integrator::stages`], from the
@@ -23,9 +27,8 @@
 //! On rigid rails it is the evaluation at the step's end with the solved accelerations, inertia
 //! included.
 
-use crate::wagon::elements::wedge::WedgeForces;
-use crate::wagon::layout::N_WEDGES;
-use crate::wagon::model::Wagon;
+use crate::wagon::layout::{N_WEDGES, N_WHEELS};
+use crate::wagon::model::{ElementForces, Wagon};
 use crate::wagon::switched_friction::FaceMode;
 
 /// One friction face's memory.
@@ -88,6 +91,14 @@ pub struct ElementState {
     /// `ElementForces::wedge` (4·bogie + k − 1). Empty-handed (all zero) for a viscously
     /// damped wagon.
     pub wedge_faces: [[FrictionMemory; 2]; N_WEDGES],
+    /// The adapter seats' slide pairs, index 2·(wheelset − 1) + side as
+    /// `ElementForces::adapter_n`; all zero without them.
+    pub adapter_seats: [FrictionMemory; N_WHEELS],
+}
+
+/// Whether no seat has any friction memory (a wagon without slide pairs).
+fn no_seat_friction(seats: &[FrictionMemory; N_WHEELS]) -> bool {
+    seats.iter().all(|s| *s == FrictionMemory::default())
 }
 
 impl ElementState {
@@ -95,17 +106,36 @@ impl ElementState {
     pub fn wedge_work_j(&self) -> f64 {
         self.wedge_faces.iter().flatten().map(|f| f.work_j).sum()
     }
+
+    /// Whether the run had adapter slide pairs (any seat remembers something).
+    pub fn has_adapter_seats(&self) -> bool {
+        !no_seat_friction(&self.adapter_seats)
+    }
 }
 
 impl Wagon {
-    /// Advance `state` over one accepted step of `dt_s` from the wedge forces and sliding
-    /// speeds `wedges` of the step's force evaluation (as recorded in `ElementForces::wedge`).
+    /// Advance `state` over one accepted step of `dt_s` from the step's force evaluation
+    /// `evaluation`: the wedge forces and sliding speeds (`ElementForces::wedge`) and the
+    /// slide pairs' seat friction (`ElementForces::adapter_seat`).
     pub fn advance_element_state(
         &self,
-        wedges: &[WedgeForces; N_WEDGES],
+        evaluation: &ElementForces,
         dt_s: f64,
         state: &mut ElementState,
     ) {
+        for (pair, (seat, memory)) in self
+            .slide_pairs
+            .iter()
+            .zip(evaluation.adapter_seat.iter().zip(&mut state.adapter_seats))
+        {
+            memory.advance(
+                dt_s,
+                seat.dissipation_w(),
+                seat.speed_m_s(),
+                pair.friction.regularisation_m_s,
+            );
+        }
+        let wedges = &evaluation.wedge;
         for ((wedge, f), faces) in self.wedges.iter().zip(wedges).zip(&mut state.wedge_faces) {
             let [p1, p2] = wedge.face_powers_w(f);
             let [v1, v2] = wedge.law_speeds_m_s(f);

@@ -7,7 +7,7 @@
 use crate::contact::geometry_table::ContactTable;
 use crate::error::InputError;
 use crate::wagon::bodies;
-use crate::wagon::elements::adapter::SlidePair;
+use crate::wagon::elements::adapter::{SeatFriction, SlidePair};
 use crate::wagon::elements::centre_bowl::{self, CentreBowlContact};
 use crate::wagon::elements::dead_band_stop::{self, DeadBandStop, StopSlot};
 use crate::wagon::elements::tangential_contact::{self, TangentialContact};
@@ -40,6 +40,9 @@ pub struct ElementForces {
     /// Adapter force on the sideframe (x, y, z), index 2·(wheelset − 1) + side: the seat
     /// springs' and, with the slide pair (`elements::adapter`), its friction in x and y.
     pub adapter_n: [[f64; 3]; N_WHEELS],
+    /// The slide pairs' seat friction and sliding velocity, index as `adapter_n` (zero without
+    /// `adapter.longitudinal_lateral = "planar_friction"`).
+    pub adapter_seat: [SeatFriction; N_WHEELS],
     /// Tangential wheel–rail force on the wheel (x, y).
     pub tangential_contact_n: [[f64; 2]; N_WHEELS],
     /// Adapter dead-band stop force on the sideframe (x, y), index as `adapter_n` (zero where
@@ -278,10 +281,11 @@ impl Wagon {
             }
         }
         for (i, e) in self.slide_pairs.iter().enumerate() {
-            let [fx, fy] = e.apply(k, out);
+            let seat = e.apply(k, out);
             if let Some(r) = record.as_deref_mut() {
-                r.adapter_n[i][0] += fx;
-                r.adapter_n[i][1] += fy;
+                r.adapter_n[i][0] += seat.force_n[0];
+                r.adapter_n[i][1] += seat.force_n[1];
+                r.adapter_seat[i] = seat;
             }
         }
         for e in &self.stops {

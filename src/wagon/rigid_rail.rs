@@ -250,6 +250,6 @@ impl integrator::Stages for RigidRailStep<'_, '_, '_> {
     fn advance_elements(&mut self) {
         let r = &mut *self.run;
         r.wagon
-            .advance_element_state(&r.forces.wedge, r.dt_s, &mut r.elements);
+            .advance_element_state(&r.forces, r.dt_s, &mut r.elements);
     }
 }

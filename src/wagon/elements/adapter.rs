@@ -48,7 +48,7 @@
 //! centring spring or a stop takes it; `tests/wagon_adapter_friction.rs` checks that creep and
 //! the slip against their closed forms.
 
-use super::{LinearSpringDamper, Link};
+use super::{LinearSpringDamper, Link, RelativeMotion};
 use crate::wagon::bogie_block::Vec12;
 use crate::wagon::friction::Friction;
 use crate::wagon::kinematics::Kinematics;
@@ -108,6 +108,26 @@ pub fn journal_links(p: &WagonParams, wheelset_x_m: &[f64; 4]) -> impl Iterator<
     })
 }
 
+/// A seat's friction in one evaluation: the force (x, y) on the sideframe, N, and the
+/// sideframe's sliding velocity relative to the wheelset at the journal centre, m/s.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct SeatFriction {
+    pub force_n: [f64; 2],
+    pub sliding_m_s: [f64; 2],
+}
+
+impl SeatFriction {
+    /// Power the friction dissipates, −F·V ≥ 0, W.
+    pub fn dissipation_w(&self) -> f64 {
+        -(self.force_n[0] * self.sliding_m_s[0] + self.force_n[1] * self.sliding_m_s[1])
+    }
+
+    /// The sliding speed |V| the planar law is evaluated on, m/s.
+    pub fn speed_m_s(&self) -> f64 {
+        self.sliding_m_s[0].hypot(self.sliding_m_s[1])
+    }
+}
+
 /// One adapter's slide pair (module doc): planar dry friction on the seat, sideframe (`body`)
 /// relative to wheelset (`partner`) at the journal centre.
 #[derive(Debug, Clone)]
@@ -124,16 +144,25 @@ impl SlidePair {
         (-self.vertical_stiffness_n_per_m * dz_m).max(0.0)
     }
 
+    /// The friction (x, y) on the sideframe at the link's relative motion `m` (module doc).
+    fn seat_friction(&self, m: &RelativeMotion) -> SeatFriction {
+        let sliding_m_s = [m.velocity.x, m.velocity.y];
+        SeatFriction {
+            force_n: self
+                .friction
+                .planar_force_n(self.normal_n(m.displacement.z), sliding_m_s),
+            sliding_m_s,
+        }
+    }
+
     /// The friction (x, y) on the sideframe (module doc), applied (−F on the wheelset) and
-    /// returned.
-    pub fn apply(&self, k: &Kinematics, out: &mut [f64]) -> [f64; 2] {
+    /// returned with the in-plane sliding velocity it was evaluated on.
+    pub fn apply(&self, k: &Kinematics, out: &mut [f64]) -> SeatFriction {
         let m = self.link.motion(k);
-        let normal = self.normal_n(m.displacement.z);
-        let [fx, fy] = self
-            .friction
-            .planar_force_n(normal, [m.velocity.x, m.velocity.y]);
+        let seat = self.seat_friction(&m);
+        let [fx, fy] = seat.force_n;
         self.link.apply_with(k, &m, out, &Vector3::new(fx, fy, 0.0));
-        [fx, fy]
+        seat
     }
 
     /// ∂Q/∂ẋ of the friction over (sideframe DOF, wheelset DOF): −N·Σ λ·j_e·j_eᵀ over the
@@ -157,12 +186,7 @@ impl SlidePair {
 
     /// Power dissipated by the friction, −F·V ≥ 0, W.
     pub fn dissipation_w(&self, k: &Kinematics) -> f64 {
-        let m = self.link.motion(k);
-        let [fx, fy] = self.friction.planar_force_n(
-            self.normal_n(m.displacement.z),
-            [m.velocity.x, m.velocity.y],
-        );
-        -(fx * m.velocity.x + fy * m.velocity.y)
+        self.seat_friction(&self.link.motion(k)).dissipation_w()
     }
 }
 
@@ -216,7 +240,7 @@ mod tests {
             v[1] = -0.03 + 0.1 * angle.sin();
             let k = Kinematics::new(&cg, &x, &v, &[0.0; N_DOF]);
             let mut out = [0.0; N_DOF];
-            let [fx, fy] = pair.apply(&k, &mut out);
+            let [fx, fy] = pair.apply(&k, &mut out).force_n;
             let n = 1e9 * 62e-6;
             // |V| = 0.1 m/s ≫ ε: saturated, |F| = μN to rounding, antiparallel to V.
             assert!(
