@@ -17,6 +17,7 @@
 
 pub mod conicity;
 pub mod creep;
+pub mod fastsim_table;
 pub mod geometry;
 pub mod geometry_table;
 pub mod kalker_table;

@@ -461,6 +461,14 @@ pub struct WheelRailParams {
     pub kalker_c11: f64,
     /// Kalker's linear creep coefficient C22 (lateral).
     pub kalker_c22: f64,
+    /// Kalker's linear spin coefficient C23 (lateral force from spin), required with
+    /// `spin_creep` (Kalker 1990, Appendix E; `contact::kalker_table`).
+    #[serde(default)]
+    pub kalker_c23: Option<f64>,
+    /// Spin creepage in the rolling creep forces (`elements::tangential_contact`): off (the
+    /// default) as in the 001 study, whose wheel has no contact angle.
+    #[serde(default)]
+    pub spin_creep: bool,
     /// Conicity λ of a coned tread on knife-edge rails (dimensionless, tan of the cone's
     /// half-angle: 0.05 for the 1:20 taper of freight wheels); 0 (the default) is 001's wheel,
     /// whose contact point and rolling radius do not depend on the wheelset's lateral shift.
@@ -468,8 +476,9 @@ pub struct WheelRailParams {
     #[serde(default)]
     pub tread_conicity: f64,
     /// How the rolling creep force saturates: `kalker_linear` (the default, unbounded, as the
-    /// vertical 001 study needs no more), `shen_hedrick_elkins` or `polach` (bounded by μ·Q,
-    /// Q the wheel's current vertical load; `elements::tangential_contact`).
+    /// vertical 001 study needs no more), `shen_hedrick_elkins`, `polach` or `fastsim`
+    /// (bounded by μ·Q, Q the wheel's current vertical load; `elements::tangential_contact`,
+    /// `contact::fastsim_table`).
     #[serde(default)]
     pub creep_law: CreepSaturation,
     /// Wheel–rail friction coefficient μ of the saturating creep laws (–).
@@ -511,6 +520,8 @@ pub enum CreepSaturation {
     KalkerLinear,
     ShenHedrickElkins,
     Polach,
+    /// Kalker's simplified theory, tabulated (`contact::fastsim_table`).
+    Fastsim,
 }
 
 /// The whole wagon input file.
@@ -980,8 +991,8 @@ impl WagonParams {
             (CreepSaturation::KalkerLinear, Some(_)) => {
                 return Err(c.inconsistent(
                     "wheel_rail.friction_coefficient is set but wheel_rail.creep_law = \
-                     \"kalker_linear\" does not saturate; choose \"shen_hedrick_elkins\" or \
-                     \"polach\", or remove the coefficient",
+                     \"kalker_linear\" does not saturate; choose \"shen_hedrick_elkins\", \
+                     \"polach\" or \"fastsim\", or remove the coefficient",
                 ));
             }
             (_, None) => {
@@ -1000,6 +1011,31 @@ impl WagonParams {
                     "wheel–rail friction coefficient",
                 )?;
             }
+        }
+        match (wr.spin_creep, wr.kalker_c23) {
+            (true, Some(c23)) => {
+                // Kalker's Table E.3: 0.33 (a/b = 0.1) to 18 (a/b = 10).
+                c.physical(
+                    "wheel_rail.kalker_c23",
+                    c23,
+                    0.1,
+                    30.0,
+                    "Kalker spin creep coefficient",
+                )?;
+            }
+            (true, None) => {
+                return Err(c.inconsistent(
+                    "wheel_rail.spin_creep = true needs Kalker's spin coefficient: give \
+                     wheel_rail.kalker_c23 (1.50 for a circular patch at ν = 0.3)",
+                ));
+            }
+            (false, Some(_)) => {
+                return Err(c.inconsistent(
+                    "wheel_rail.kalker_c23 is set but wheel_rail.spin_creep is off; set \
+                     wheel_rail.spin_creep = true, or remove the coefficient",
+                ));
+            }
+            (false, None) => {}
         }
         if let Some(beta) = wr.flange_angle_rad {
             // Worn or old profiles reach down to ≈ 60°, new ones 68–75° (EN 13715: 70°).

@@ -76,7 +76,7 @@ pub fn nadal_limit(p: &WagonParams) -> Option<f64> {
 }
 
 /// The lateral wheel–rail terms of the wagon file that are on (each off in the 001 files):
-/// `wheel_rail.tread_conicity` ≠ 0, real profiles (`wheel_rail.wheel_profile`), a saturating `wheel_rail.creep_law`, an active
+/// `wheel_rail.tread_conicity` ≠ 0, real profiles (`wheel_rail.wheel_profile`), a saturating `wheel_rail.creep_law`, spin creep, an active
 /// `[stops.flange]`. Empty: the wagon runs with 001's wheel, whose lateral forces are the
 /// linear creep forces of a symmetric passage (rounding noise) and are not reported.
 pub fn lateral_terms(p: &WagonParams) -> Vec<String> {
@@ -94,9 +94,13 @@ pub fn lateral_terms(p: &WagonParams) -> Vec<String> {
         CreepSaturation::KalkerLinear => None,
         CreepSaturation::ShenHedrickElkins => Some("shen_hedrick_elkins"),
         CreepSaturation::Polach => Some("polach"),
+        CreepSaturation::Fastsim => Some("fastsim"),
     };
     if let Some(law) = law {
         on.push(format!("wheel_rail.creep_law = {law}"));
+    }
+    if wr.spin_creep {
+        on.push("wheel_rail.spin_creep = true".into());
     }
     if p.stops.flange.as_ref().is_some_and(|f| f.active) {
         on.push("stops.flange.active = true".into());

@@ -13,7 +13,7 @@
 //!   his table for a circular patch, input), F_x = −f11·ξ_x, F_y = −f22·ξ_y with f_ii = G·c²·C_ii,
 //!   c² = a·b the patch area over π. Creepages from the wheel's material-point velocity at the
 //!   contact: ξ_x = v_x/V (includes −r0·φ̇y ∓ b·φ̇z), ξ_y = v_y/V − φz (the yaw angle term).
-//!   Spin creep is not modelled. With 001's wheel (`tread_conicity` = 0) the rolling radius
+//!   Spin creep (`wheel_rail.spin_creep`, off by default): below. With 001's wheel (`tread_conicity` = 0) the rolling radius
 //!   does not depend on the lateral shift: at speed the lateral position is neutrally stable,
 //!   as for a cylindrical wheelset.
 //! - Saturation (`wheel_rail.creep_law`): Kalker's linear law grows without bound, which the
@@ -23,6 +23,23 @@
 //!   (`contact::creep`), Q the wheel's current vertical load, μ
 //!   `wheel_rail.friction_coefficient`; no force with the wheel off the rail. The linearly
 //!   implicit step takes the creep damping at the same secant ratio.
+//! - FASTSIM (`creep_law = "fastsim"`, Kalker 1982; seed 000 §3.2): the force of Kalker's
+//!   simplified theory, interpolated in [`crate::contact::fastsim_table`] at the linear forces
+//!   over μQ, β = (f11·ξ_x, f22·ξ_y, f23·φ)/(μQ) (the similarity derived there). The patch is
+//!   the circle of the Hertz coefficient below, a/b = 1, at the nominal load F0 (as the
+//!   coefficients f11, f22 are); μQ follows the current load. Its direction is FASTSIM's own,
+//!   not the linear force's once spin acts. The implicit step takes the creep damping at the
+//!   secant ratio |F|/|F_linear| (F_linear with the spin term), as for the other laws.
+//! - Spin creep (`wheel_rail.spin_creep = true`, `kalker_c23`): the wheel's angular velocity
+//!   about the contact normal over V, φ = (ω_z·cos γ − s·(V/r0)·sin γ)/V (1/m), ω_z the
+//!   wheelset's yaw rate, γ the contact angle (0 on 001's wheel, arctan λ on a cone, the
+//!   table's on profiles), the normal (0, −s·sin γ, cos γ) leaning towards the track centre
+//!   and the wheel rolling at V/r0 about +y; the sign convention of `contact::creep` (slip
+//!   (ξ − φ·y, η + φ·x), Kalker 1990 ch. 1). It adds −f23·φ to the linear lateral force,
+//!   f23 = G·c³·C23 (Kalker 1990 Appendix E), which the saturating laws scale with the rest
+//!   and FASTSIM takes as its third input. On a cone each wheel's spin force points outwards,
+//!   opposite to its normal load's lateral component. The implicit step has its
+//!   yaw-rate term −f23·cos γ/V (at the law's secant ratio).
 //! - Coned tread (`wheel_rail.tread_conicity` λ > 0) on knife-edge rails: a wheelset shifted
 //!   by y (relative to the rails, which are at rest in the creepages) rolls on radii
 //!   r0 ± λy, the wheel on the side it moved towards on the larger one (Klingel 1883; Wickens
@@ -47,6 +64,7 @@
 
 use super::Link;
 use crate::contact::creep;
+use crate::contact::fastsim_table::{self, FastsimTable};
 use crate::contact::geometry_table::ContactTable;
 use crate::wagon::bogie_block::Vec6;
 use crate::wagon::kinematics::Kinematics;
@@ -74,6 +92,8 @@ pub struct TangentialContact {
     /// Rolling: Kalker coefficients f11, f22 (N).
     pub f11_n: f64,
     pub f22_n: f64,
+    /// Spin: Kalker's f23 = G·c³·C23 (N·m); `None` without spin creep (module doc).
+    pub f23_n_m: Option<f64>,
     /// +1 for a left wheel (y > 0), −1 for a right one.
     pub side_sign: f64,
     /// Nominal rolling radius r0 (the wheelset's centre height above the rail top), m.
@@ -84,6 +104,29 @@ pub struct TangentialContact {
     pub creep_law: CreepSaturation,
     /// μ of a saturating law (unused by Kalker's linear one).
     pub friction_coefficient: f64,
+    /// FASTSIM's table (a/b = 1), present with `creep_law = "fastsim"`.
+    pub fastsim: Option<Arc<FastsimTable>>,
+}
+
+/// Kalker's linear creep force of one contact (module doc): the longitudinal and lateral
+/// forces from ξ_x, ξ_y, and the lateral one from spin, −f23·φ (0 without spin).
+#[derive(Debug, Clone, Copy)]
+struct LinearForce {
+    x: f64,
+    y: f64,
+    spin: f64,
+}
+
+impl LinearForce {
+    /// The resultant's components (F_x, F_y).
+    fn total(&self, spin: bool) -> [f64; 2] {
+        // Without spin F_y itself (not F_y + 0, which could flip the sign of a zero).
+        if spin {
+            [self.x, self.y + self.spin]
+        } else {
+            [self.x, self.y]
+        }
+    }
 }
 
 impl TangentialContact {
@@ -101,9 +144,8 @@ impl TangentialContact {
         let tread = self.tread_at(k);
         let mut f = if speed_m_s > 0.0 {
             let linear = self.linear_creep_force(k, &m.velocity, speed_m_s, tread);
-            // Kalker's linear law has ratio 1, and 1·F = F exactly.
-            let ratio = self.saturation_ratio(linear, wheel_load_n);
-            Vector3::new(ratio * linear[0], ratio * linear[1], 0.0)
+            let [fx, fy] = self.creep_force(linear, wheel_load_n);
+            Vector3::new(fx, fy, 0.0)
         } else {
             let d = m.displacement;
             Vector3::new(
@@ -127,7 +169,7 @@ impl TangentialContact {
         v: &Vector3<f64>,
         speed_m_s: f64,
         tread: Option<(f64, f64)>,
-    ) -> [f64; 2] {
+    ) -> LinearForce {
         let yaw = yaw_angle(k, self.link.body);
         // −f11·v_x/V, kept in this order (the default results are bit-identical to the
         // build before coned treads), plus the tread's radius creepage.
@@ -136,17 +178,51 @@ impl TangentialContact {
         } else {
             -self.f11_n * v.x / speed_m_s
         };
-        [fx, -self.f22_n * (v.y / speed_m_s - yaw)]
+        let spin = self.f23_n_m.map_or(0.0, |f23| {
+            let (cos_g, sin_g) = contact_angle(tread);
+            let yaw_rate = k.poses[self.link.body].omega.z;
+            let phi = (yaw_rate * cos_g
+                - self.side_sign * speed_m_s / self.rolling_radius_m * sin_g)
+                / speed_m_s;
+            -f23 * phi
+        });
+        LinearForce {
+            x: fx,
+            y: -self.f22_n * (v.y / speed_m_s - yaw),
+            spin,
+        }
+    }
+
+    /// The rolling creep force (F_x, F_y) of the law at wheel load `wheel_load_n` from the
+    /// linear one: itself (Kalker), saturated along the resultant (SHE, Polach) or FASTSIM's
+    /// table (module doc); none with the wheel off the rail.
+    fn creep_force(&self, linear: LinearForce, wheel_load_n: f64) -> [f64; 2] {
+        let spin = self.f23_n_m.is_some();
+        if let Some(table) = &self.fastsim {
+            let mu_q = self.friction_coefficient * wheel_load_n;
+            if mu_q <= 0.0 {
+                return [0.0, 0.0];
+            }
+            let beta = [-linear.x / mu_q, -linear.y / mu_q, -linear.spin / mu_q];
+            let r = table.ratio(beta);
+            return [mu_q * r[0], mu_q * r[1]];
+        }
+        let total = linear.total(spin);
+        // Kalker's linear law has ratio 1, and 1·F = F exactly.
+        let ratio = self.saturation_ratio(total, wheel_load_n);
+        [ratio * total[0], ratio * total[1]]
     }
 
     /// F/F_linear of the saturating law at wheel load `wheel_load_n` (1 for Kalker's linear
     /// law): the linear resultant F_R scaled to μQ·g(F_R/(μQ)) along its own direction
-    /// ([`crate::contact::creep::saturate`]); 0 with the wheel off the rail.
+    /// ([`crate::contact::creep::saturate`]); 0 with the wheel off the rail. FASTSIM's is
+    /// |F|/F_R, the secant the implicit step takes (module doc).
     fn saturation_ratio(&self, linear: [f64; 2], wheel_load_n: f64) -> f64 {
         let law: fn(f64) -> f64 = match self.creep_law {
             CreepSaturation::KalkerLinear => return 1.0,
             CreepSaturation::ShenHedrickElkins => creep::shen_hedrick_elkins,
             CreepSaturation::Polach => creep::polach,
+            CreepSaturation::Fastsim => return 1.0,
         };
         let f_r = linear[0].hypot(linear[1]);
         let mu_q = self.friction_coefficient * wheel_load_n;
@@ -157,6 +233,21 @@ impl TangentialContact {
         } else {
             mu_q * law(f_r / mu_q) / f_r
         }
+    }
+
+    /// The secant ratio |F|/|F_linear| of the current law (1 for Kalker's linear law).
+    fn secant_ratio(&self, linear: LinearForce, wheel_load_n: f64) -> f64 {
+        let total = linear.total(self.f23_n_m.is_some());
+        if self.fastsim.is_none() {
+            return self.saturation_ratio(total, wheel_load_n);
+        }
+        let f_r = total[0].hypot(total[1]);
+        if f_r == 0.0 {
+            // No creepage: the no-slip gain (FASTSIM at its mesh is the linear law to 1e-3).
+            return if wheel_load_n > 0.0 { 1.0 } else { 0.0 };
+        }
+        let f = self.creep_force(linear, wheel_load_n);
+        f[0].hypot(f[1]) / f_r
     }
 
     /// This wheel's rolling radius increment r(y) − r(0), m, and tan γ(y) at the wheelset's
@@ -196,12 +287,20 @@ impl TangentialContact {
         } else {
             let v = self.link.relative_velocity(k);
             let linear = self.linear_creep_force(k, &v, speed_m_s, self.tread_at(k));
-            self.saturation_ratio(linear, wheel_load_n)
+            self.secant_ratio(linear, wheel_load_n)
         };
         let j = k.point_jacobian(self.link.body, &self.link.point);
         for (row, coefficient) in [self.f11_n, self.f22_n].into_iter().enumerate() {
             let jr = j.row(row).transpose();
             add(&(jr * (-ratio * coefficient / speed_m_s)), &jr);
+        }
+        if let Some(f23) = self.f23_n_m {
+            // ∂F_y/∂ω_z = −f23·cos γ/V, ω_z = (row z of G)·(φ̇x, φ̇y, φ̇z).
+            let (cos_g, _) = contact_angle(self.tread_at(k));
+            let g = &k.poses[self.link.body].g;
+            let yaw_rate_row = Vec6::new(0.0, 0.0, 0.0, g[(2, 0)], g[(2, 1)], g[(2, 2)]);
+            let jy = j.row(1).transpose();
+            add(&(jy * (-ratio * f23 * cos_g / speed_m_s)), &yaw_rate_row);
         }
     }
 
@@ -212,6 +311,18 @@ impl TangentialContact {
         }
         let d = self.link.relative_displacement(k);
         0.5 * self.patch_stiffness_n_per_m * (d.x * d.x + d.y * d.y)
+    }
+}
+
+/// (cos γ, sin γ) of the contact angle from the tread's tan γ ([`TangentialContact::tread_at`];
+/// γ = 0 on 001's wheel).
+fn contact_angle(tread: Option<(f64, f64)>) -> (f64, f64) {
+    match tread {
+        Some((_, tan_g)) => {
+            let c = 1.0 / tan_g.hypot(1.0);
+            (c, tan_g * c)
+        }
+        None => (1.0, 0.0),
     }
 }
 
@@ -240,6 +351,12 @@ pub fn build(
     let delta0 = (f0_n / c_h).powf(2.0 / 3.0);
     let c2 = radius * delta0;
     let shear = wr.young_modulus_pa / (2.0 * (1.0 + nu));
+    let spin = wr
+        .spin_creep
+        .then(|| shear * c2.powf(1.5) * wr.kalker_c23.unwrap_or(0.0));
+    // The patch is a circle (a/b = 1, inside Kalker's table), so the table always builds.
+    let fastsim = (wr.creep_law == CreepSaturation::Fastsim)
+        .then(|| fastsim_table::shared(1.0, spin.is_some()).expect("a/b = 1 is in the table"));
     (0..layout::N_WHEELS)
         .map(|w| TangentialContact {
             link: Link::new(
@@ -250,6 +367,7 @@ pub fn build(
             patch_stiffness_n_per_m,
             f11_n: shear * c2 * wr.kalker_c11,
             f22_n: shear * c2 * wr.kalker_c22,
+            f23_n_m: spin,
             side_sign: layout::side_sign(w % 2),
             rolling_radius_m,
             tread: match table {
@@ -258,6 +376,7 @@ pub fn build(
             },
             creep_law: wr.creep_law,
             friction_coefficient: wr.friction_coefficient.unwrap_or(0.0),
+            fastsim: fastsim.clone(),
         })
         .collect()
 }
