@@ -26,13 +26,18 @@ use wagontrack::wagon::{ElementForces, Wagon, WagonParams};
 
 const WAGON: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/sun_cole_2006_wagon.toml");
 
-/// The 001 wagon with coned treads and free wheelsets (module doc).
-fn free_wheelset_wagon(conicity: f64) -> Wagon {
+/// The 001 wagon's parameters with coned treads and free wheelsets (module doc).
+fn free_wheelset_params(conicity: f64) -> WagonParams {
     let mut p = WagonParams::load(Path::new(WAGON)).unwrap();
     p.wheel_rail.tread_conicity = conicity;
     p.adapter.longitudinal_stiffness_n_per_m = 1.0;
     p.adapter.lateral_stiffness_n_per_m = 1.0;
-    Wagon::new(&p).unwrap()
+    p
+}
+
+/// The 001 wagon with coned treads and free wheelsets (module doc).
+fn free_wheelset_wagon(conicity: f64) -> Wagon {
+    Wagon::new(&free_wheelset_params(conicity)).unwrap()
 }
 
 /// The lateral displacement history of wheelset 1 (m) at `speed_m_s` from a 2 mm lateral
@@ -69,8 +74,25 @@ fn wavelength_m(y: &[f64], dt_s: f64, speed_m_s: f64) -> f64 {
 
 #[test]
 fn a_free_coned_wheelset_oscillates_with_klingels_wavelength() {
+    klingel_wavelength(CreepSaturation::KalkerLinear);
+}
+
+/// The kinematic wavelength does not depend on the creep law while the creep holds the
+/// wheelsets to rolling without slip: FASTSIM (μ = 0.3) at the 2 mm amplitude's creepages
+/// (|β| ≈ 0.05–0.1, a few per cent below linear) keeps it, with the same bounds.
+#[test]
+fn a_free_coned_wheelset_keeps_klingels_wavelength_under_fastsim() {
+    klingel_wavelength(CreepSaturation::Fastsim);
+}
+
+fn klingel_wavelength(law: CreepSaturation) {
     let conicity = 0.05;
-    let wagon = free_wheelset_wagon(conicity);
+    let mut p = free_wheelset_params(conicity);
+    if law != CreepSaturation::KalkerLinear {
+        p.wheel_rail.creep_law = law;
+        p.wheel_rail.friction_coefficient = Some(0.3);
+    }
+    let wagon = Wagon::new(&p).unwrap();
     let r0 = wagon.params.wheelset.cg_height_m;
     let e0 = wagon.params.geometry.half_contact_distance_m;
     let klingel = 2.0 * std::f64::consts::PI * (r0 * e0 / conicity).sqrt();
@@ -82,7 +104,7 @@ fn a_free_coned_wheelset_oscillates_with_klingels_wavelength() {
         let l = wavelength_m(&y, dt, speed);
         let deviation = l / with_roll - 1.0;
         eprintln!(
-            "V = {speed} m/s: wavelength {l:.4} m; kinematic with roll {with_roll:.4} m \
+            "{law:?}, V = {speed} m/s: wavelength {l:.4} m; kinematic with roll {with_roll:.4} m \
              ({:+.4} %), Klingel {klingel:.4} m ({:+.3} %); amplitude {:.2} mm at the end",
             100.0 * deviation,
             100.0 * (l / klingel - 1.0),
@@ -161,10 +183,13 @@ fn a_saturating_creep_law_holds_a_skidding_wheelset_at_mu_q() {
     // A wheelset sliding sideways at 0.5 m/s under a wagon at 10 m/s: lateral creepage 0.05,
     // a linear force f22·0.05 ≈ 25 times μQ (β ≈ 25). The Shen–Hedrick–Elkins law is exactly
     // μQ beyond β = 3; Polach's (2/π)(ε/(1 + ε²) + atan ε), ε = πβ/4, falls short of 1 by
-    // (8/(3π))·ε⁻³ ≈ 1e-4 here; Kalker's linear law would give 25·μQ.
+    // (8/(3π))·ε⁻³ ≈ 1e-4 here; FASTSIM slides over the whole contact beyond β ≈ 3.4
+    // (tests/contact_fastsim_table.rs), so it is μQ to rounding; Kalker's linear law would
+    // give 25·μQ.
     for (law, lower) in [
         (CreepSaturation::ShenHedrickElkins, 1.0),
         (CreepSaturation::Polach, 0.999),
+        (CreepSaturation::Fastsim, 1.0 - 1e-12),
     ] {
         let mut p = WagonParams::load(Path::new(WAGON)).unwrap();
         p.wheel_rail.creep_law = law;
