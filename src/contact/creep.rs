@@ -1,7 +1,8 @@
 //! Tangential wheel–rail (creep) forces of an elliptic contact: Kalker's linear theory, the
 //! Shen–Hedrick–Elkins and Polach saturations of it, and FASTSIM (Kalker's simplified theory). Pure
-//! functions of the contact ellipse, the normal force and the creepages; the running simulation
-//! does not call them yet (its tangential forces are linear creep with fixed coefficients).
+//! functions of the contact ellipse, the normal force and the creepages. The running simulation
+//! uses the saturations ([`shen_hedrick_elkins`], [`polach`]) on its own linear forces and
+//! FASTSIM through its table ([`super::fastsim_table`]), not this evaluation.
 //!
 //! Conventions: a is the semi-axis in the rolling direction x, b the lateral one (y); the
 //! creepages are the rigid slip of the wheel over the rail divided by the rolling speed —

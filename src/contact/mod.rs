@@ -13,7 +13,9 @@
 //! [`geometry`] and [`conicity`] (wheel and rail profiles, the rigid contact geometry of a
 //! wheelset over its lateral shift, EN 15302's equivalent conicity; `wagontrack profile`,
 //! `wagontrack conicity`), and [`geometry_table`], the geometry tabulated once per wheel/rail
-//! pair and interpolated in the running simulation's step (`wagon::profiles`).
+//! pair and interpolated in the running simulation's step (`wagon::profiles`). The creep force
+//! laws are [`creep`] (with Kalker's coefficients, [`kalker_table`]) and [`fastsim_table`],
+//! FASTSIM tabulated for the step.
 
 pub mod conicity;
 pub mod creep;

@@ -380,3 +380,76 @@ pub fn build(
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::wagon::kinematics::Kinematics;
+    use crate::wagon::layout::{self, N_DOF};
+    use crate::wagon::{Wagon, WagonParams};
+
+    /// With Kalker's linear law the creep forces are linear in the velocities, so the implicit
+    /// step's ∂Q/∂ẋ ([`super::TangentialContact::damping_coupling`]) must be their exact
+    /// velocity Jacobian — including the spin's yaw-rate term — on a coned wheelset shifted,
+    /// yawed and moving (central differences, exact for a linear map up to rounding: 1e-6
+    /// relative to the largest entry, ≈ f11·e0²/V).
+    #[test]
+    fn damping_coupling_is_the_velocity_jacobian_with_spin() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/sun_cole_2006_wagon.toml");
+        let mut p = WagonParams::load(std::path::Path::new(path)).unwrap();
+        p.wheel_rail.tread_conicity = 0.05;
+        p.wheel_rail.spin_creep = true;
+        p.wheel_rail.kalker_c23 = Some(1.5);
+        let wagon = Wagon::new(&p).unwrap();
+        let ws = 6 * layout::wheelset(0);
+        let mut x = [0.0; N_DOF];
+        x[ws + 1] = 2e-3;
+        x[ws + 3] = 1e-4;
+        x[ws + 5] = 3e-3;
+        let mut v = [0.0; N_DOF];
+        for (i, value) in [0.01, -0.02, 0.003, 0.01, -0.05, 0.04]
+            .into_iter()
+            .enumerate()
+        {
+            v[ws + i] = value;
+        }
+        let (speed, load) = (20.0, 6e4);
+        let forces = |v: &[f64; N_DOF]| {
+            let k = Kinematics::new(&wagon.layout.cg_m, &x, v, &[0.0; N_DOF]);
+            let mut out = [0.0; N_DOF];
+            for c in &wagon.tangential[0..2] {
+                c.apply(&k, &mut out, speed, load);
+            }
+            out
+        };
+        let k = Kinematics::new(&wagon.layout.cg_m, &x, &v, &[0.0; N_DOF]);
+        let mut coupling = [[0.0; 6]; 6];
+        for c in &wagon.tangential[0..2] {
+            c.damping_coupling(&k, speed, load, |u, w| {
+                for (i, row) in coupling.iter_mut().enumerate() {
+                    for (j, entry) in row.iter_mut().enumerate() {
+                        *entry += u[i] * w[j];
+                    }
+                }
+            });
+        }
+        let scale = coupling
+            .iter()
+            .flatten()
+            .fold(0.0f64, |m, e| m.max(e.abs()));
+        let h = 1e-4;
+        for j in 0..6 {
+            let (mut up, mut down) = (v, v);
+            up[ws + j] += h;
+            down[ws + j] -= h;
+            let (fu, fd) = (forces(&up), forces(&down));
+            for (i, row) in coupling.iter().enumerate() {
+                let numeric = (fu[ws + i] - fd[ws + i]) / (2.0 * h);
+                assert!(
+                    (numeric - row[j]).abs() < 1e-6 * scale,
+                    "∂Q{i}/∂v{j}: {numeric} vs {}",
+                    row[j]
+                );
+            }
+        }
+    }
+}
