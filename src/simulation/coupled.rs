@@ -413,16 +413,24 @@ impl<V: Vehicle<N>, const N: usize, T: Track> Stages for CoupledStep<'_, V, N, T
             m.irregularity.vertical_m(i, ws.wheel_x_m[i]) + ws.wheel_z_m[i]
         });
         let mut compliance = [[0.0; N]; N];
-        // Symmetric: each pair computed once and written to both triangles (hence indices).
-        #[allow(clippy::needless_range_loop)]
-        for i in 0..N {
-            for j in (i..N).filter(|&j| V::WHEEL_RAIL[j] == V::WHEEL_RAIL[i]) {
-                let c = ws
-                    .stepper
-                    .vertical_step_compliance_m_per_n(&ws.shapes[i], &ws.shapes[j]);
-                compliance[i][j] = c;
-                compliance[j][i] = c;
+        // Per rail, between its wheels (0 across rails); symmetric: each pair computed once and
+        // written to both triangles.
+        for rail in [Rail::Left, Rail::Right] {
+            let mut wheels = [0; N];
+            let mut points = [&ws.shapes[0]; N];
+            let mut count = 0;
+            for (i, shape) in ws.shapes.iter().enumerate() {
+                if V::WHEEL_RAIL[i] == rail {
+                    (wheels[count], points[count]) = (i, shape);
+                    count += 1;
+                }
             }
+            ws.stepper
+                .vertical_step_compliances_m_per_n(&points[..count], |a, b, c| {
+                    let (i, j) = (wheels[a], wheels[b]);
+                    compliance[i][j] = c;
+                    compliance[j][i] = c;
+                });
         }
         if let Some(r) = &ws.residual_m_per_n {
             for (ci, ri) in compliance.iter_mut().zip(r) {

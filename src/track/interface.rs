@@ -109,4 +109,18 @@ pub trait TrackStep<S> {
     /// The change of the vertical rail displacement at `at` at the end of a step per newton
     /// of extra downward load at `load` during it, m/N (0 across rails or unconnected points).
     fn vertical_step_compliance_m_per_n(&self, at: &S, load: &S) -> f64;
+    /// [`Self::vertical_step_compliance_m_per_n`] between every pair a ≤ b of `points` (at
+    /// `points[a]`, loaded at `points[b]`), each handed to `write(a, b, compliance)`; a track
+    /// may share the work between the pairs, the values staying the single ones to the bit.
+    fn vertical_step_compliances_m_per_n(
+        &self,
+        points: &[&S],
+        mut write: impl FnMut(usize, usize, f64),
+    ) {
+        for (a, at) in points.iter().enumerate() {
+            for (b, load) in points.iter().enumerate().skip(a) {
+                write(a, b, self.vertical_step_compliance_m_per_n(at, load));
+            }
+        }
+    }
 }

@@ -148,4 +148,12 @@ impl TrackStep<PointShape> for TrackStepper {
     fn vertical_step_compliance_m_per_n(&self, at: &PointShape, load: &PointShape) -> f64 {
         TrackStepper::vertical_step_compliance_m_per_n(self, at, load)
     }
+
+    fn vertical_step_compliances_m_per_n(
+        &self,
+        points: &[&PointShape],
+        write: impl FnMut(usize, usize, f64),
+    ) {
+        TrackStepper::vertical_step_compliances_m_per_n(self, points, write);
+    }
 }

@@ -193,6 +193,52 @@ impl TrackStepper {
             .sum()
     }
 
+    /// [`Self::vertical_step_compliance_m_per_n`] between every pair a ≤ b of `points` (one
+    /// rail's wheels), each handed to `write(a, b, compliance)`. For four points (the wagon's
+    /// wheels on one rail) the ten sums share one pass over the modes and the products
+    /// sin(k_n·X_a)·c_n; each sum Σ_n (sin(k_n·X_a)·c_n)·sin(k_n·X_b) is still taken in mode
+    /// order from −0 (as `Iterator::sum` of f64 starts), so it is the single one to the bit.
+    pub fn vertical_step_compliances_m_per_n(
+        &self,
+        points: &[&PointShape],
+        mut write: impl FnMut(usize, usize, f64),
+    ) {
+        let [p0, p1, p2, p3] = points else {
+            for (a, at) in points.iter().enumerate() {
+                for (b, load) in points.iter().enumerate().skip(a) {
+                    write(a, b, self.vertical_step_compliance_m_per_n(at, load));
+                }
+            }
+            return;
+        };
+        let mut sums = [-0.0; 10];
+        for ((((c, s0), s1), s2), s3) in self
+            .vertical_compliance
+            .iter()
+            .zip(&p0.sin)
+            .zip(&p1.sin)
+            .zip(&p2.sin)
+            .zip(&p3.sin)
+        {
+            let s = [*s0, *s1, *s2, *s3];
+            let sc = s.map(|s| s * c);
+            let mut pair = 0;
+            for (a, sca) in sc.iter().enumerate() {
+                for sb in &s[a..] {
+                    sums[pair] += sca * sb;
+                    pair += 1;
+                }
+            }
+        }
+        let mut pair = 0;
+        for a in 0..4 {
+            for b in a..4 {
+                write(a, b, sums[pair]);
+                pair += 1;
+            }
+        }
+    }
+
     pub fn dt_s(&self) -> f64 {
         self.dt_s
     }
@@ -239,6 +285,58 @@ mod tests {
     use super::*;
     use crate::track::{Rail, TrackParams};
     use std::path::Path;
+
+    /// The pairwise compliances are the single ones to the bit, for four points (the shared
+    /// pass) and for three (one at a time), and each pair is reported once, a ≤ b. The single
+    /// compliance is itself checked against a step's answer to a unit load (the step from rest
+    /// under a load at b, read at a: exact for n_m < N_s, to round-off).
+    #[test]
+    fn pairwise_compliances_are_the_single_ones() {
+        let file = format!(
+            "{}/track_models/sun_cole_2006.toml",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let model = TrackModel::new(&TrackParams::load(Path::new(&file)).unwrap()).unwrap();
+        let mut stepper = TrackStepper::new(&model, 1e-4).unwrap();
+        let shapes: Vec<PointShape> = [30.0, 31.75, 38.1, 39.85]
+            .iter()
+            .map(|&x| {
+                let mut s = model.point_shape();
+                model.shape_at(x, &mut s);
+                s
+            })
+            .collect();
+        for count in [4, 3] {
+            let points: Vec<&PointShape> = shapes[..count].iter().collect();
+            let mut seen = vec![vec![0; count]; count];
+            stepper.vertical_step_compliances_m_per_n(&points, |a, b, c| {
+                assert!(a <= b);
+                seen[a][b] += 1;
+                let single = stepper.vertical_step_compliance_m_per_n(points[a], points[b]);
+                assert_eq!(
+                    c.to_bits(),
+                    single.to_bits(),
+                    "{count} points, pair {a} {b}"
+                );
+            });
+            for (a, row) in seen.iter().enumerate() {
+                for (b, &n) in row.iter().enumerate() {
+                    assert_eq!(n, usize::from(a <= b), "{count} points, pair {a} {b}");
+                }
+            }
+        }
+        let mut f = vec![0.0; model.n_dof()];
+        model.add_point_load(Rail::Left, &shapes[2], -1.0, 0.0, 0.0, &mut f);
+        let mut st = TrackState::at_rest(&model);
+        stepper.step(&mut st, &f);
+        let w = -model.rail_point(Rail::Left, &shapes[0], &st.q).w_m;
+        let c = stepper.vertical_step_compliance_m_per_n(&shapes[0], &shapes[2]);
+        // The same modal sums by another route (the step's own solve): round-off only.
+        assert!(
+            (w - c).abs() <= 1e-9 * c.abs(),
+            "step {w} vs compliance {c}"
+        );
+    }
 
     /// The per-mode kernel and the general alias-class kernel are the same arithmetic: on the one- and
     /// two-layer tracks (n_m < N_s, where both apply), without and with rail damping, 2000 steps
