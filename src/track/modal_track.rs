@@ -59,15 +59,14 @@ impl Track for ModalTrack {
         self.model.point_shape()
     }
 
-    /// Mode shapes at each X; two consecutive wheels at the same X (the left and right wheel
-    /// of a wheelset that does not yaw) share them (they cost n_m sines and cosines).
+    /// Mode shapes at each X, two consecutive wheels (a wheelset's) in one pass
+    /// ([`TrackModel::shape_pair_at`]).
     fn wheel_shapes(&self, xs: &[f64], out: &mut [PointShape]) {
-        for i in 0..xs.len() {
-            if i % 2 == 1 && xs[i] == xs[i - 1] {
-                let (left, right) = out.split_at_mut(i);
-                right[0].clone_from(&left[i - 1]);
-            } else {
-                self.model.shape_at(xs[i], &mut out[i]);
+        for (xs, out) in xs.chunks(2).zip(out.chunks_mut(2)) {
+            match (xs, out) {
+                (&[xa, xb], [a, b]) => self.model.shape_pair_at([xa, xb], [a, b]),
+                (&[x], [a]) => self.model.shape_at(x, a),
+                _ => {}
             }
         }
     }

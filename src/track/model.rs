@@ -200,9 +200,14 @@ impl TrackModel {
         PointShape::new(self.modes)
     }
 
-    /// Mode-shape values at X (sines and cosines for all n), by recurrence, no allocation.
+    /// Mode-shape values at X (the sines for all n), by recurrence, no allocation.
     pub fn shape_at(&self, x_m: f64, out: &mut PointShape) {
         out.fill(x_m, self.length_m);
+    }
+
+    /// [`Self::shape_at`] for two points in one pass ([`PointShape::fill_pair`]; the same bits).
+    pub fn shape_pair_at(&self, x_m: [f64; 2], out: [&mut PointShape; 2]) {
+        PointShape::fill_pair(out, x_m, self.length_m);
     }
 
     /// Add generalized forces of a point load on `rail` at the shape's X: vertical force fz_n

@@ -118,14 +118,14 @@ impl ModeBlocks {
     }
 }
 
-/// Values of all mode shapes at one track position X: `sin[n−1] = sin(k_n X)`,
-/// `cos[n−1] = cos(k_n X)`. Allocated once per wheel; refilled by
+/// Values of the displacement mode shapes at one track position X: `sin[n−1] = sin(k_n X)` (the
+/// weights of a point load and of a displacement reading there; the slopes' cos(k_n X) take no
+/// point force and are not read at a point). Allocated once per wheel; refilled by
 /// [`TrackModel::shape_at`](super::TrackModel::shape_at) without allocation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PointShape {
     pub x_m: f64,
     pub sin: Vec<f64>,
-    pub cos: Vec<f64>,
 }
 
 impl PointShape {
@@ -134,22 +134,43 @@ impl PointShape {
         PointShape {
             x_m: 0.0,
             sin: vec![0.0; modes],
-            cos: vec![1.0; modes],
         }
     }
 
-    /// Fill sin(k_n X), cos(k_n X) for n = 1 … n_m by the angle-addition recurrence
+    /// Fill sin(k_n X) for n = 1 … n_m by the angle-addition recurrence
     /// sin((n+1)θ) = sin(nθ)cos θ + cos(nθ) sin θ, cos((n+1)θ) = cos(nθ)cos θ − sin(nθ) sin θ,
-    /// θ = πX/L: two trigonometric calls per point instead of 2·n_m. The recurrence is a
+    /// θ = πX/L: two trigonometric calls per point instead of n_m. The recurrence is a
     /// rotation, so its round-off grows only linearly (≈ n_m·1e-16).
     pub fn fill(&mut self, x_m: f64, length_m: f64) {
         self.x_m = x_m;
         let (s1, c1) = (std::f64::consts::PI * x_m / length_m).sin_cos();
         let (mut s, mut c) = (s1, c1);
-        for (sn, cn) in self.sin.iter_mut().zip(self.cos.iter_mut()) {
+        for sn in self.sin.iter_mut() {
             *sn = s;
-            *cn = c;
             (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
+        }
+    }
+
+    /// [`Self::fill`] of two shapes (a wheelset's two wheels) at `x_m` in one pass, the two
+    /// recurrences side by side: each shape sees exactly the operations of its own fill (the
+    /// same bits), and the pair shares SIMD lanes.
+    pub fn fill_pair(pair: [&mut PointShape; 2], x_m: [f64; 2], length_m: f64) {
+        let [a, b] = pair;
+        if a.sin.len() != b.sin.len() {
+            a.fill(x_m[0], length_m);
+            b.fill(x_m[1], length_m);
+            return;
+        }
+        (a.x_m, b.x_m) = (x_m[0], x_m[1]);
+        let first = x_m.map(|x| (std::f64::consts::PI * x / length_m).sin_cos());
+        let (s1, c1) = (first.map(|f| f.0), first.map(|f| f.1));
+        let (mut s, mut c) = (s1, c1);
+        for (sa, sb) in a.sin.iter_mut().zip(b.sin.iter_mut()) {
+            (*sa, *sb) = (s[0], s[1]);
+            (s, c) = (
+                std::array::from_fn(|l| s[l] * c1[l] + c[l] * s1[l]),
+                std::array::from_fn(|l| c[l] * c1[l] - s[l] * s1[l]),
+            );
         }
     }
 }
@@ -167,7 +188,23 @@ mod tests {
             let a = n as f64 * std::f64::consts::PI * x / l;
             // Round-off of a rotation recurrence grows ~ n·ε; 1e-11 allows n = 2000 with margin.
             assert!((sh.sin[n - 1] - a.sin()).abs() < 1e-11, "sin n={n}");
-            assert!((sh.cos[n - 1] - a.cos()).abs() < 1e-11, "cos n={n}");
+        }
+    }
+
+    /// The paired fill is each shape's own fill to the bit (different and equal X).
+    #[test]
+    fn paired_fill_is_the_single_fill() {
+        let l = 146.0 * 0.6;
+        for x in [[12.3, 12.300001], [40.0, 40.0], [0.7, 80.1]] {
+            let (mut a, mut b) = (PointShape::new(120), PointShape::new(120));
+            PointShape::fill_pair([&mut a, &mut b], x, l);
+            for (shape, x) in [a, b].iter().zip(x) {
+                let mut single = PointShape::new(120);
+                single.fill(x, l);
+                assert_eq!(shape.x_m, x);
+                let bits = |s: &PointShape| s.sin.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(shape), bits(&single), "X = {x}");
+            }
         }
     }
 }
