@@ -282,19 +282,45 @@ impl<V: Vehicle<N>, const N: usize, T: Track> CoupledModel<V, N, T> {
         ws: &mut WorkspaceOf<V, N, T>,
     ) {
         self.track.clear_loads(&mut ws.f_track, ws.f_track_lateral);
-        ws.f_track_lateral = false;
-        for (i, shape) in ws.shapes.iter().enumerate() {
-            let (rail, fz) = (V::WHEEL_RAIL[i], -loads_n[i]);
-            let (fy, mx) = contacts.map_or((0.0, 0.0), |c| {
+        let lateral: [(f64, f64); N] = std::array::from_fn(|i| {
+            contacts.map_or((0.0, 0.0), |c| {
                 let fy = c[i].lateral_force_n;
-                (
+                let torque = self.track.contact_torque_nm(
+                    V::WHEEL_RAIL[i],
+                    c[i].contact_y_m,
+                    -loads_n[i],
                     fy,
-                    self.track.contact_torque_nm(rail, c[i].contact_y_m, fz, fy),
-                )
-            });
-            ws.f_track_lateral |= fy != 0.0 || mx != 0.0;
+                );
+                (fy, torque)
+            })
+        });
+        ws.f_track_lateral = lateral.iter().any(|&(fy, mx)| fy != 0.0 || mx != 0.0);
+        if ws.f_track_lateral {
+            for (i, shape) in ws.shapes.iter().enumerate() {
+                let (fy, mx) = lateral[i];
+                self.track.add_point_load(
+                    V::WHEEL_RAIL[i],
+                    shape,
+                    -loads_n[i],
+                    fy,
+                    mx,
+                    &mut ws.f_track,
+                );
+            }
+            return;
+        }
+        // Vertical loads alone: per rail, its wheels in order (one pass for the modal rails).
+        for rail in [Rail::Left, Rail::Right] {
+            let mut loads = [(&ws.shapes[0], 0.0); N];
+            let mut count = 0;
+            for (i, shape) in ws.shapes.iter().enumerate() {
+                if V::WHEEL_RAIL[i] == rail {
+                    loads[count] = (shape, -loads_n[i]);
+                    count += 1;
+                }
+            }
             self.track
-                .add_point_load(rail, shape, fz, fy, mx, &mut ws.f_track);
+                .add_vertical_point_loads(rail, &loads[..count], &mut ws.f_track);
         }
     }
 

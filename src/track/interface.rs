@@ -61,6 +61,14 @@ pub trait Track: Send + Sync {
         mx_nm: f64,
         f: &mut [f64],
     );
+    /// [`Self::add_point_load`] of vertical loads alone, `loads` = (shape, fz_n) of wheels on
+    /// `rail` in wheel order, each entry of `f` receiving them in that order (a track may
+    /// add them in one pass, the sums being the one-at-a-time ones to the bit).
+    fn add_vertical_point_loads(&self, rail: Rail, loads: &[(&Self::Shape, f64)], f: &mut [f64]) {
+        for &(s, fz_n) in loads {
+            self.add_point_load(rail, s, fz_n, 0.0, 0.0, f);
+        }
+    }
     /// Zero what [`Self::add_point_load`] wrote into `f`: its vertical entries, and its
     /// lateral and torsional ones too when `lateral` (when lateral loads or torques were
     /// added since the last clear).

@@ -83,6 +83,10 @@ impl Track for ModalTrack {
         self.model.add_point_load(rail, s, fz_n, fy_n, mx_nm, f);
     }
 
+    fn add_vertical_point_loads(&self, rail: Rail, loads: &[(&PointShape, f64)], f: &mut [f64]) {
+        self.model.add_vertical_point_loads(rail, loads, f);
+    }
+
     fn clear_loads(&self, f: &mut [f64], lateral: bool) {
         self.model.clear_vertical_loads(f);
         if lateral {

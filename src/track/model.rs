@@ -238,6 +238,38 @@ impl TrackModel {
         }
     }
 
+    /// [`Self::add_point_load`] of the vertical loads `loads` = (shape, fz_n) on `rail`, in
+    /// their order. Four non-zero loads (a rail's wagon wheels) go in one pass over the modes,
+    /// each entry f_n += fz·sin(k_n X) load after load as one at a time (the same bits); zero
+    /// loads are skipped, as [`Self::add_point_load`] skips them.
+    pub fn add_vertical_point_loads(
+        &self,
+        rail: Rail,
+        loads: &[(&PointShape, f64)],
+        f: &mut [f64],
+    ) {
+        let mut active = loads.iter().filter(|(_, fz)| *fz != 0.0);
+        let four = [active.next(), active.next(), active.next(), active.next()];
+        let (Some(a), Some(b), Some(c), Some(d), None) =
+            (four[0], four[1], four[2], four[3], active.next())
+        else {
+            for &(s, fz_n) in loads {
+                self.add_point_load(rail, s, fz_n, 0.0, 0.0, f);
+            }
+            return;
+        };
+        let range = self.field_range(rail.index(), W);
+        for ((((fi, sa), sb), sc), sd) in f[range]
+            .iter_mut()
+            .zip(&a.0.sin)
+            .zip(&b.0.sin)
+            .zip(&c.0.sin)
+            .zip(&d.0.sin)
+        {
+            *fi = (((*fi + a.1 * sa) + b.1 * sb) + c.1 * sc) + d.1 * sd;
+        }
+    }
+
     /// The contiguous DOF range of one field of one rail, mode n = 1 first.
     fn field_range(&self, rail: usize, field: usize) -> std::ops::Range<usize> {
         let start = dof(self.modes, 0, rail, field);
@@ -355,5 +387,52 @@ impl TrackModel {
             }
         }
         kinetic + beam + self.supports.strain_energy_j(q)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::track::TrackParams;
+    use std::path::Path;
+
+    /// A rail's vertical loads added together are the one-at-a-time sums to the bit (onto
+    /// entries already loaded): four
+    /// non-zero loads (the shared pass), and with one of them zero (skipped, as one at a time);
+    /// the other rail's entries stay untouched.
+    #[test]
+    fn vertical_point_loads_together_are_the_single_ones() {
+        let file = format!(
+            "{}/track_models/sun_cole_2006.toml",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let model = TrackModel::new(&TrackParams::load(Path::new(&file)).unwrap()).unwrap();
+        let shapes: Vec<PointShape> = [30.0, 31.75, 38.1, 39.85]
+            .iter()
+            .map(|&x| {
+                let mut s = model.point_shape();
+                model.shape_at(x, &mut s);
+                s
+            })
+            .collect();
+        for fz in [
+            [-61e3, -60.5e3, -59.9e3, -62.2e3],
+            [-61e3, 0.0, -59.9e3, -62.2e3],
+        ] {
+            let loads: Vec<(&PointShape, f64)> = shapes.iter().zip(fz).collect();
+            // Entries already loaded (by a wheel at another X), so that the order of the
+            // additions shows in the bits.
+            let mut before = vec![0.0; model.n_dof()];
+            model.add_point_load(Rail::Right, &shapes[0], 1234.5, 0.0, 0.0, &mut before);
+            let mut together = before.clone();
+            model.add_vertical_point_loads(Rail::Right, &loads, &mut together);
+            let mut single = before;
+            for &(s, f) in &loads {
+                model.add_point_load(Rail::Right, s, f, 0.0, 0.0, &mut single);
+            }
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&together), bits(&single), "loads {fz:?}");
+            assert!(together.iter().any(|&x| x != 0.0));
+        }
     }
 }
