@@ -105,7 +105,13 @@ impl Kinematics {
     /// `body`, i.e. J = [I, −[R·r]×·G]; its transpose maps a point force to generalised forces.
     #[inline]
     pub fn point_jacobian(&self, body: usize, point: &Vector3<f64>) -> SMatrix<f64, 3, 6> {
-        let arm = self.arm(body, point);
+        self.point_jacobian_at(body, &self.arm(body, point))
+    }
+
+    /// [`Self::point_jacobian`] with the point's rotated arm R·r already known
+    /// ([`PointMotion::arm`], the same bits as the arm it computes).
+    #[inline]
+    pub fn point_jacobian_at(&self, body: usize, arm: &Vector3<f64>) -> SMatrix<f64, 3, 6> {
         let rot = -arm.cross_matrix() * self.poses[body].g;
         let mut j = SMatrix::<f64, 3, 6>::zeros();
         j.fixed_view_mut::<3, 3>(0, 0)

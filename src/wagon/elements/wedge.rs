@@ -521,16 +521,28 @@ impl Wedge {
     ) {
         let sf = self.link.partner.expect("wedge has a sideframe");
         let m = self.motion(k);
-        let jb = k.point_jacobian(self.link.body, &self.link.point);
-        let js = k.point_jacobian(sf, &self.link.point);
+        let jb = k.point_jacobian_at(self.link.body, &m.bolster_arm);
+        let js = k.point_jacobian_at(sf, &m.sideframe_arm);
         let (s, mw) = (self.s, self.mass_kg);
         let coefficients = self.coefficients_in(&m, modes);
         let FaceCoefficients { mu1, mu2, .. } = coefficients;
         let mu1y = self.lateral_coefficient(&m);
-        // Generalised force over (bolster, sideframe) of point forces on each.
+        // Generalised force over (bolster, sideframe) of point forces on each, and of a force
+        // on one body alone (the other half exactly zero: what a zero force there gives, up
+        // to the sign of zero, which the block accumulation ignores).
         let generalised = |on_b: Vector3<f64>, on_s: Vector3<f64>| {
             let mut q = Vec12::zeros();
             q.fixed_rows_mut::<6>(0).copy_from(&(jb.transpose() * on_b));
+            q.fixed_rows_mut::<6>(6).copy_from(&(js.transpose() * on_s));
+            q
+        };
+        let on_bolster = |on_b: Vector3<f64>| {
+            let mut q = Vec12::zeros();
+            q.fixed_rows_mut::<6>(0).copy_from(&(jb.transpose() * on_b));
+            q
+        };
+        let on_sideframe = |on_s: Vector3<f64>| {
+            let mut q = Vec12::zeros();
             q.fixed_rows_mut::<6>(6).copy_from(&(js.transpose() * on_s));
             q
         };
@@ -547,16 +559,12 @@ impl Wedge {
         let d = self.sin_a - mu2 * self.cos_a - mu1 * c2;
         let dn2_dw = jw[0] * (mu1 * s * mw / d) + jw[2] * (mw / d);
         let dn1_dw = jw[0] * (s * mw) + dn2_dw * c2;
-        let zero = Vector3::zeros();
-        add(&generalised(Vector3::new(-s, 0.0, mu1), zero), &dn1_dw);
+        add(&on_bolster(Vector3::new(-s, 0.0, mu1)), &dn1_dw);
         add(
-            &generalised(
-                zero,
-                Vector3::new(s * c2, 0.0, -(self.sin_a - mu2 * self.cos_a)),
-            ),
+            &on_sideframe(Vector3::new(s * c2, 0.0, -(self.sin_a - mu2 * self.cos_a))),
             &dn2_dw,
         );
-        add(&generalised(zero, Vector3::new(0.0, -mw, 0.0)), &jw[1]);
+        add(&on_sideframe(Vector3::new(0.0, -mw, 0.0)), &jw[1]);
         if mu1y != 0.0 {
             // Face 1's lateral friction μ1y·N1 carries N1's dependence on a_w.
             let (on_b, on_s) = Self::lateral_reactions(mu1y, 1.0);
