@@ -61,6 +61,14 @@ pub trait Track: Send + Sync {
         mx_nm: f64,
         f: &mut [f64],
     );
+    /// [`Self::add_point_load`] of vertical loads alone, `loads` = (shape, fz_n) of wheels on
+    /// `rail` in wheel order, each entry of `f` receiving them in that order (a track may
+    /// add them in one pass, the sums being the one-at-a-time ones to the bit).
+    fn add_vertical_point_loads(&self, rail: Rail, loads: &[(&Self::Shape, f64)], f: &mut [f64]) {
+        for &(s, fz_n) in loads {
+            self.add_point_load(rail, s, fz_n, 0.0, 0.0, f);
+        }
+    }
     /// Zero what [`Self::add_point_load`] wrote into `f`: its vertical entries, and its
     /// lateral and torsional ones too when `lateral` (when lateral loads or torques were
     /// added since the last clear).
@@ -109,4 +117,18 @@ pub trait TrackStep<S> {
     /// The change of the vertical rail displacement at `at` at the end of a step per newton
     /// of extra downward load at `load` during it, m/N (0 across rails or unconnected points).
     fn vertical_step_compliance_m_per_n(&self, at: &S, load: &S) -> f64;
+    /// [`Self::vertical_step_compliance_m_per_n`] between every pair a ≤ b of `points` (at
+    /// `points[a]`, loaded at `points[b]`), each handed to `write(a, b, compliance)`; a track
+    /// may share the work between the pairs, the values staying the single ones to the bit.
+    fn vertical_step_compliances_m_per_n(
+        &self,
+        points: &[&S],
+        mut write: impl FnMut(usize, usize, f64),
+    ) {
+        for (a, at) in points.iter().enumerate() {
+            for (b, load) in points.iter().enumerate().skip(a) {
+                write(a, b, self.vertical_step_compliance_m_per_n(at, load));
+            }
+        }
+    }
 }

@@ -59,15 +59,14 @@ impl Track for ModalTrack {
         self.model.point_shape()
     }
 
-    /// Mode shapes at each X; two consecutive wheels at the same X (the left and right wheel
-    /// of a wheelset that does not yaw) share them (they cost n_m sines and cosines).
+    /// Mode shapes at each X, two consecutive wheels (a wheelset's) in one pass
+    /// ([`TrackModel::shape_pair_at`]).
     fn wheel_shapes(&self, xs: &[f64], out: &mut [PointShape]) {
-        for i in 0..xs.len() {
-            if i % 2 == 1 && xs[i] == xs[i - 1] {
-                let (left, right) = out.split_at_mut(i);
-                right[0].clone_from(&left[i - 1]);
-            } else {
-                self.model.shape_at(xs[i], &mut out[i]);
+        for (xs, out) in xs.chunks(2).zip(out.chunks_mut(2)) {
+            match (xs, out) {
+                (&[xa, xb], [a, b]) => self.model.shape_pair_at([xa, xb], [a, b]),
+                (&[x], [a]) => self.model.shape_at(x, a),
+                _ => {}
             }
         }
     }
@@ -82,6 +81,10 @@ impl Track for ModalTrack {
         f: &mut [f64],
     ) {
         self.model.add_point_load(rail, s, fz_n, fy_n, mx_nm, f);
+    }
+
+    fn add_vertical_point_loads(&self, rail: Rail, loads: &[(&PointShape, f64)], f: &mut [f64]) {
+        self.model.add_vertical_point_loads(rail, loads, f);
     }
 
     fn clear_loads(&self, f: &mut [f64], lateral: bool) {
@@ -147,5 +150,13 @@ impl TrackStep<PointShape> for TrackStepper {
 
     fn vertical_step_compliance_m_per_n(&self, at: &PointShape, load: &PointShape) -> f64 {
         TrackStepper::vertical_step_compliance_m_per_n(self, at, load)
+    }
+
+    fn vertical_step_compliances_m_per_n(
+        &self,
+        points: &[&PointShape],
+        write: impl FnMut(usize, usize, f64),
+    ) {
+        TrackStepper::vertical_step_compliances_m_per_n(self, points, write);
     }
 }
