@@ -4,10 +4,11 @@
 
 use faer::linalg::solvers::DenseSolveCore;
 use std::path::Path;
+use wagontrack::analysis::periodic::floquet::multipliers;
 use wagontrack::analysis::periodic::segments::{Segments, linearise_segments, spread};
 use wagontrack::analysis::periodic::shooting::{NewtonOptions, linearise, shoot};
 use wagontrack::analysis::periodic::{PeriodMap, scaled_norm};
-use wagontrack::analysis::periodic_wagon::{WagonBranch, extract};
+use wagontrack::analysis::periodic_wagon::{PeriodState, WagonBranch, extract};
 use wagontrack::store::{read_attrs, read_f64};
 
 /// The viscous tiny case at 8 Hz, 625 steps per period (Δt = 2e-4 s, the 001 step).
@@ -257,4 +258,90 @@ fn continue_on_four_segments_agrees_with_single_shooting() {
             "{key}"
         );
     }
+}
+
+/// The orbit and the leading multiplier of the (x, ẋ) map and of the full-state map on the
+/// viscous tiny case at 8 Hz and `steps` per period (from 30 transient periods): the
+/// difference of the two orbits' (x, ẋ) in the scales, and of the spectral radii.
+fn state_gap(steps: usize) -> (f64, f64) {
+    let case = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/tiny_case_viscous.toml");
+    let key = "irregularity.frequency_hz";
+    let full = WagonBranch::new(&case, &[], key, steps, 8.0).unwrap();
+    let dr = WagonBranch::with_state(&case, &[], key, steps, 8.0, PeriodState::DisplacementsRates)
+        .unwrap();
+    let mut z = extract(&full.problem(8.0).unwrap().static_state());
+    for _ in 0..30 {
+        z = full.map(8.0, &z).unwrap();
+    }
+    let to_dr = |z: &[f64]| PeriodState::DisplacementsRates.extract(&PeriodState::Full.embed(z));
+    let opts = NewtonOptions::default();
+    let orbit_full = shoot(&full, 8.0, &z, &opts).unwrap();
+    let orbit_dr = shoot(&dr, 8.0, &to_dr(&z), &opts).unwrap();
+    let d: Vec<f64> = to_dr(orbit_full.z0())
+        .iter()
+        .zip(orbit_dr.z0())
+        .map(|(a, b)| a - b)
+        .collect();
+    let radius = |m| multipliers(&m).unwrap()[0].norm();
+    (
+        scaled_norm(&d, &dr.scales()),
+        (radius(orbit_full.monodromy()) - radius(orbit_dr.monodromy())).abs(),
+    )
+}
+
+/// The (x, ẋ) map's fixed point is the full state's up to the integration error: starting a
+/// period with ẍ_{n−1} = ẍ_n perturbs its first step's velocity by φ·Δt·(ẍ_n − ẍ_{n−1}) =
+/// O(Δt²) (module doc of periodic_wagon), so the orbits differ by O(Δt²), the order of Zhai's
+/// scheme with ψ = φ = 1/2: halving Δt must divide the gap by 4. Accepted between 3 and 5.3
+/// (an observed order 1.6–2.4: room for the O(Δt³) terms at Δt = 2e-4 s, while a first-order
+/// gap, 2, or a gap that does not vanish, 1, fails). The restart also kicks the stiff lightly
+/// damped modes by O((ω·Δt)²) each period, so the (x, ẋ) map's spectral radius differs from
+/// the full map's by as much: that gap must fall too, by more than 2 (at least first order).
+#[test]
+fn displacements_rates_orbit_is_the_full_orbit_to_second_order() {
+    let (coarse, fine) = (state_gap(625), state_gap(1250));
+    let ratio = coarse.0 / fine.0;
+    assert!(
+        (3.0..5.3).contains(&ratio),
+        "orbit gaps {:e} (Δt = 2e-4 s), {:e} (1e-4 s): ratio {ratio}",
+        coarse.0,
+        fine.0
+    );
+    assert!(
+        coarse.1 / fine.1 > 2.0,
+        "spectral radius gaps {:e}, {:e}",
+        coarse.1,
+        fine.1
+    );
+}
+
+/// (x, ẋ) needs memoryless friction: switched wedge faces read the previous accelerations and
+/// their stick/slip memory, so `--period-state displacements_rates` refuses them, naming the
+/// file and the key; the full state takes them.
+#[test]
+fn displacements_rates_refuse_switched_faces() {
+    let out_file = scratch("switched_branch.h5");
+    let out = wagontrack(&[
+        "continue",
+        "tests/data/tiny_case.toml",
+        "--from",
+        "8",
+        "--to",
+        "9",
+        "--period-state",
+        "displacements_rates",
+        "--set",
+        "wagon.wedge.face2=switched",
+        "-o",
+        out_file.to_str().unwrap(),
+    ]);
+    assert_input_error(
+        &out,
+        &[
+            "tiny_case.toml",
+            "wedge.face2",
+            "switched",
+            "--period-state",
+        ],
+    );
 }

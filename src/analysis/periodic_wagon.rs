@@ -31,7 +31,18 @@
 //! are held at zero; their pitch rates stay unknowns (damped by the creep, gain 0.51).
 //!
 //! The friction memory (`ElementState`: friction work, stick time, break-outs) only accumulates
-//! outputs and no force reads it; it is not an unknown. The period holds a fixed number N of
+//! outputs and no force of the smooth friction laws reads it; it is not an unknown.
+//!
+//! [`PeriodState::DisplacementsRates`] drops ẍ_{n−1} from the state: each period (each
+//! segment) starts as a run from static equilibrium does, with ẍ_{n−1} = ẍ(x, ẋ, t₀)
+//! ([`RigidRailRun::start_at`]). Its fixed point is the full state's up to the integration
+//! error: the start perturbs the first step's velocity by φ·Δt·(ẍ_n − ẍ_{n−1}) = O(Δt²), and
+//! the two orbits differ by (M − I)⁻¹ of that (`tests/periodic_wagon.rs` measures it falling
+//! with Δt). It leaves out of the unknowns the stiff modes' accelerations (Hertz contact,
+//! bolster and sideframe pitch), which change by up to 1.4e4 scales per Hz on the μ_w = 0.2
+//! branch and hold up its corrector (README). It needs memoryless forces: the switched wedge
+//! faces (`wedge.friction_law` or `wedge.face2` = "switched") read the previous accelerations
+//! and their stick/slip memory, and are refused. The period holds a fixed number N of
 //! steps (Δt = T/N), so N·Δt = T exactly and the map is smooth in f along a branch.
 
 use crate::analysis::periodic::PeriodMap;
@@ -61,25 +72,63 @@ fn is_wheelset_pitch_angle(i: usize) -> bool {
     i < N_DOF && i % 6 == PITCH && (layout::wheelset(0)..=layout::wheelset(3)).contains(&(i / 6))
 }
 
-/// The unknowns (module doc): indices into the full state (x, ẋ, ẍ_{n−1}), 95 of them.
-pub fn unknowns() -> Vec<usize> {
-    (0..N_FULL)
-        .filter(|&i| IN_PLANE.contains(&(i % 6)) && !is_wheelset_pitch_angle(i))
-        .collect()
+/// What the period map's state holds (module doc).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PeriodState {
+    /// Zhai's integrated state (x, ẋ, ẍ_{n−1}): a fixed point is one a long run repeats bit
+    /// for bit. The default, so earlier branches are reproduced exactly.
+    #[default]
+    Full,
+    /// (x, ẋ), each period started with ẍ_{n−1} = ẍ(x, ẋ, t₀): the same orbit up to the
+    /// integration error, without the stiff modes' accelerations among the unknowns.
+    DisplacementsRates,
 }
 
-/// The full state from the unknowns (everything else zero, the wheelsets' pitch angles too).
-pub fn embed(z: &[f64]) -> Vec<f64> {
-    let mut full = vec![0.0; N_FULL];
-    for (&i, v) in unknowns().iter().zip(z) {
-        full[i] = *v;
+impl PeriodState {
+    /// Length of the state a run starts from and ends in: 3 or 2 blocks of N_DOF.
+    pub fn state_len(self) -> usize {
+        match self {
+            Self::Full => N_FULL,
+            Self::DisplacementsRates => 2 * N_DOF,
+        }
     }
-    full
+
+    /// The unknowns (module doc): indices into the state (x, ẋ[, ẍ_{n−1}]), 95 of the full
+    /// state, 62 of (x, ẋ).
+    pub fn unknowns(self) -> Vec<usize> {
+        (0..self.state_len())
+            .filter(|&i| IN_PLANE.contains(&(i % 6)) && !is_wheelset_pitch_angle(i))
+            .collect()
+    }
+
+    /// The state from the unknowns (everything else zero, the wheelsets' pitch angles too).
+    pub fn embed(self, z: &[f64]) -> Vec<f64> {
+        let mut state = vec![0.0; self.state_len()];
+        for (&i, v) in self.unknowns().iter().zip(z) {
+            state[i] = *v;
+        }
+        state
+    }
+
+    /// The unknowns of a state of this kind or of a full state (x and ẋ come first in both).
+    pub fn extract(self, state: &[f64]) -> Vec<f64> {
+        self.unknowns().iter().map(|&i| state[i]).collect()
+    }
+}
+
+/// The unknowns of the full state (x, ẋ, ẍ_{n−1}), 95 of them.
+pub fn unknowns() -> Vec<usize> {
+    PeriodState::Full.unknowns()
+}
+
+/// The full state from its unknowns.
+pub fn embed(z: &[f64]) -> Vec<f64> {
+    PeriodState::Full.embed(z)
 }
 
 /// The unknowns of a full state.
 pub fn extract(full: &[f64]) -> Vec<f64> {
-    unknowns().iter().map(|&i| full[i]).collect()
+    PeriodState::Full.extract(full)
 }
 
 /// Waves of the repeated dip laid behind and ahead of the wagon: more than the wagon's length
@@ -189,10 +238,11 @@ impl WagonPeriodic {
         self.integrate(z, 0, self.steps, observe)
     }
 
-    /// Integrate steps `first` … `first + count − 1` of the period from the full state `z` at
+    /// Integrate steps `first` … `first + count − 1` of the period from the state `z` at
     /// `first`·Δt (a segment of multiple shooting), handing every step's wheel loads to
-    /// `observe`; returns the end state. As [`Self::period`], the run is shifted by one period
-    /// (steps N + first + 1 … N + first + count).
+    /// `observe`; returns the end state, of `z`'s kind: the full state (x, ẋ, ẍ_{n−1}), or
+    /// (x, ẋ) started with ẍ_{n−1} = ẍ(x, ẋ, t) ([`PeriodState`]). As [`Self::period`], the
+    /// run is shifted by one period (steps N + first + 1 … N + first + count).
     pub fn integrate(
         &self,
         z: &[f64],
@@ -201,28 +251,29 @@ impl WagonPeriodic {
         observe: &mut dyn FnMut(&[f64; N_WHEELS]),
     ) -> Result<Vec<f64>> {
         let part = |k: usize| -> [f64; N_DOF] { std::array::from_fn(|i| z[k * N_DOF + i]) };
-        let mut run = RigidRailRun::resume(
-            &self.wagon,
-            part(0),
-            part(1),
-            part(2),
-            self.steps + first,
-            self.dt_s(),
-            self.speed_m_s,
-            Some(self.rail.clone()),
-        )?;
+        let step = self.steps + first;
+        let rail = Some(self.rail.clone());
+        let (dt_s, v) = (self.dt_s(), self.speed_m_s);
+        let full = z.len() == N_FULL;
+        let mut run = if full {
+            RigidRailRun::resume(&self.wagon, part(0), part(1), part(2), step, dt_s, v, rail)?
+        } else {
+            RigidRailRun::start_at(&self.wagon, part(0), part(1), step, dt_s, v, rail)?
+        };
         for _ in 0..count {
             run.step(&mut |_, _| {}, None)?;
             observe(&run.wheel_loads_n);
         }
-        let mut out = Vec::with_capacity(N_FULL);
+        let mut out = Vec::with_capacity(z.len());
         out.extend_from_slice(&run.x);
         out.extend_from_slice(&run.v);
-        out.extend_from_slice(run.a_prev());
+        if full {
+            out.extend_from_slice(run.a_prev());
+        }
         Ok(out)
     }
 
-    /// φ and ψ of every wheel over one period from the full state `z`.
+    /// φ and ψ of every wheel over one period from the state `z` (either kind).
     pub fn factors(&self, z: &[f64]) -> Result<PeriodFactors> {
         let (mut hi, mut lo) = ([f64::NEG_INFINITY; N_WHEELS], [f64::INFINITY; N_WHEELS]);
         self.period(z, &mut |loads| {
@@ -237,11 +288,12 @@ impl WagonPeriodic {
         })
     }
 
-    /// Scales of the unknowns: a for displacements and rotations (per metre of lever), a·ω
-    /// for velocities, a·ω² for accelerations, ω = 2π/T.
-    pub fn scales(&self) -> Vec<f64> {
+    /// Scales of the unknowns of `state`: a for displacements and rotations (per metre of
+    /// lever), a·ω for velocities, a·ω² for accelerations, ω = 2π/T.
+    pub fn scales(&self, state: PeriodState) -> Vec<f64> {
         let w = 2.0 * std::f64::consts::PI / self.period_s;
-        unknowns()
+        state
+            .unknowns()
             .iter()
             .map(|&i| self.depth_m * w.powi((i / N_DOF) as i32))
             .collect()
@@ -272,6 +324,8 @@ pub struct WagonBranch {
     pub overrides: Vec<String>,
     pub key: String,
     pub steps: usize,
+    /// What the state holds.
+    pub state: PeriodState,
     /// Scales of the state, fixed along the branch (those of the first problem).
     scales: Vec<f64>,
     cache: Mutex<Vec<(f64, Arc<WagonPeriodic>)>>,
@@ -281,6 +335,7 @@ pub struct WagonBranch {
 const CACHED: usize = 4;
 
 impl WagonBranch {
+    /// The branch on the full state ([`PeriodState::Full`]).
     pub fn new(
         case_path: &Path,
         overrides: &[String],
@@ -288,15 +343,29 @@ impl WagonBranch {
         steps: usize,
         p0: f64,
     ) -> Result<Self> {
+        Self::with_state(case_path, overrides, key, steps, p0, PeriodState::Full)
+    }
+
+    /// The branch on the state `state`; (x, ẋ) with switched wedge faces is an input error
+    /// (module doc).
+    pub fn with_state(
+        case_path: &Path,
+        overrides: &[String],
+        key: &str,
+        steps: usize,
+        p0: f64,
+        state: PeriodState,
+    ) -> Result<Self> {
         let b = Self {
             case_path: case_path.to_path_buf(),
             overrides: overrides.to_vec(),
             key: key.to_string(),
             steps,
+            state,
             scales: Vec::new(),
             cache: Mutex::new(Vec::new()),
         };
-        let scales = b.problem(p0)?.scales();
+        let scales = b.problem(p0)?.scales(state);
         Ok(Self { scales, ..b })
     }
 
@@ -313,7 +382,19 @@ impl WagonBranch {
         if let Some((_, pr)) = cache.iter().find(|(q, _)| q.to_bits() == p.to_bits()) {
             return Ok(pr.clone());
         }
-        let pr = Arc::new(WagonPeriodic::new(&self.case_at(p)?, self.steps)?);
+        let case = self.case_at(p)?;
+        let pr = Arc::new(WagonPeriodic::new(&case, self.steps)?);
+        if self.state == PeriodState::DisplacementsRates && pr.wagon.has_switched_faces() {
+            return Err(crate::input::Check::new(&case.file)
+                .inconsistent(
+                    "--period-state displacements_rates needs memoryless friction: the switched \
+                     wedge faces (wedge.friction_law or wedge.face2 = \"switched\") read the \
+                     previous step's accelerations and their stick/slip memory, which (x, ẋ) \
+                     does not hold; use --period-state full or a smooth friction law \
+                     (smoothed_coulomb, sech_stick_slip)",
+                )
+                .into());
+        }
         if cache.len() >= CACHED {
             cache.remove(0);
         }
@@ -324,23 +405,26 @@ impl WagonBranch {
 
 impl PeriodMap for WagonBranch {
     fn dim(&self) -> usize {
-        unknowns().len()
+        self.state.unknowns().len()
     }
     fn map(&self, p: f64, z0: &[f64]) -> Result<Vec<f64>> {
-        Ok(extract(&self.problem(p)?.period(&embed(z0), &mut |_| {})?))
+        let end = self
+            .problem(p)?
+            .period(&self.state.embed(z0), &mut |_| {})?;
+        Ok(self.state.extract(&end))
     }
     fn scales(&self) -> Vec<f64> {
         self.scales.clone()
     }
     /// "car body w", "car body w rate", "car body w previous acceleration" (Zhai's ẍ_{n−1}).
     fn component_name(&self, i: usize) -> String {
-        let full = unknowns()[i];
+        let full = self.state.unknowns()[i];
         let part = ["", " rate", " previous acceleration"][full / N_DOF];
         format!("{}{part}", layout::dof_name(full % N_DOF))
     }
     /// x, ẋ, ẍ_{n−1}: 0, 1, 2.
     fn derivative_order(&self, i: usize) -> usize {
-        unknowns()[i] / N_DOF
+        self.state.unknowns()[i] / N_DOF
     }
 }
 
@@ -351,9 +435,9 @@ impl SteppedMap for WagonBranch {
         self.steps
     }
     fn integrate_steps(&self, p: f64, first: usize, count: usize, z: &[f64]) -> Result<Vec<f64>> {
-        let full = self
+        let end = self
             .problem(p)?
-            .integrate(&embed(z), first, count, &mut |_| {})?;
-        Ok(extract(&full))
+            .integrate(&self.state.embed(z), first, count, &mut |_| {})?;
+        Ok(self.state.extract(&end))
     }
 }

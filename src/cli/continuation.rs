@@ -11,7 +11,7 @@ use crate::analysis::periodic::PeriodMap;
 use crate::analysis::periodic::continuation::{ContinuationOptions, Solution, continue_segments};
 use crate::analysis::periodic::segments::{Segments, check_count};
 use crate::analysis::periodic_wagon::{
-    MAX_SMOOTH_STEP_S, PeriodFactors, WagonBranch, embed, extract, steps_per_period,
+    MAX_SMOOTH_STEP_S, PeriodFactors, PeriodState, WagonBranch, extract, steps_per_period,
 };
 use crate::analysis::run_output::input_attributes;
 use crate::plot::{Panel, Series};
@@ -58,6 +58,16 @@ pub struct Args {
         default_value = "1,1,1"
     )]
     pub arclength_weights: Vec<f64>,
+    /// The period map's state. `full`, the default, is Zhai's integrated state (x, ẋ,
+    /// ẍ_{n−1}), 95 unknowns: its fixed point is an orbit a long run repeats bit for bit, and
+    /// it reproduces the branches measured before this option existed.
+    /// `displacements_rates` is (x, ẋ), 62 unknowns, each period started with ẍ_{n−1} =
+    /// ẍ(x, ẋ, t₀) as a run from static equilibrium starts: the same orbit up to the
+    /// integration error (O(Δt²)), without the stiff modes' accelerations that stall the
+    /// corrector on the μ_w = 0.2 branch near 3.98 Hz (README, "Periodic responses and
+    /// continuation"). It needs memoryless friction (switched wedge faces are refused).
+    #[arg(long, value_enum, default_value_t = StateArg::Full)]
+    pub period_state: StateArg,
     /// Periods integrated from static equilibrium before shooting starts (002 §2.3 step 1:
     /// "integrated until a periodic behaviour is reached").
     #[arg(long, default_value_t = 60)]
@@ -88,6 +98,30 @@ pub struct Args {
     pub plot: Option<PathBuf>,
     #[command(flatten)]
     pub safety: super::Safety,
+}
+
+/// `--period-state` values ([`PeriodState`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum StateArg {
+    Full,
+    #[value(name = "displacements_rates")]
+    DisplacementsRates,
+}
+
+impl StateArg {
+    fn state(self) -> PeriodState {
+        match self {
+            Self::Full => PeriodState::Full,
+            Self::DisplacementsRates => PeriodState::DisplacementsRates,
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Self::Full => "full",
+            Self::DisplacementsRates => "displacements_rates",
+        }
+    }
 }
 
 pub fn run(args: Args) -> crate::Result<()> {
@@ -145,7 +179,9 @@ pub fn run(args: Args) -> crate::Result<()> {
         super::output::prepare(p, "--plot", super::output::Expect::Figure, true)?;
     }
     let from = rows.parameter.last().copied().unwrap_or(args.from);
-    let map = WagonBranch::new(&args.case, &args.overrides, &args.param, steps, from)?;
+    let state = args.period_state.state();
+    let map =
+        WagonBranch::with_state(&args.case, &args.overrides, &args.param, steps, from, state)?;
     if args.resume && rows.z0_dim != map.dim() {
         return Err(c
             .inconsistent(format!(
@@ -156,15 +192,28 @@ pub fn run(args: Args) -> crate::Result<()> {
             ))
             .into());
     }
+    // The plain transient carries Zhai's full state whatever `--period-state` (a run from
+    // static equilibrium); the (x, ẋ) map starts from its x and ẋ.
+    let full_map = match state {
+        PeriodState::Full => None,
+        _ => Some(WagonBranch::new(
+            &args.case,
+            &args.overrides,
+            &args.param,
+            steps,
+            from,
+        )?),
+    };
     let transient = |p: f64| -> crate::Result<Vec<f64>> {
-        let mut z = extract(&map.problem(p)?.static_state());
+        let full = full_map.as_ref().unwrap_or(&map);
+        let mut z = extract(&full.problem(p)?.static_state());
         for _ in 0..args.transient_periods {
-            z = map.map(p, &z)?;
+            z = full.map(p, &z)?;
         }
         Ok(z)
     };
     let z = match rows.z0.len() {
-        0 => transient(from)?,
+        0 => state.extract(&PeriodState::Full.embed(&transient(from)?)),
         len => rows.z0[len - rows.z0_dim..].to_vec(),
     };
     let quiet = args.safety.quiet;
@@ -205,10 +254,10 @@ pub fn run(args: Args) -> crate::Result<()> {
             return;
         }
         let mut row = || -> crate::Result<()> {
-            let factors = map.problem(s.p)?.factors(&embed(&s.z0))?;
+            let factors = map.problem(s.p)?.factors(&state.embed(&s.z0))?;
             let phi_transient = if args.overlay_transient {
                 let z = transient(s.p)?;
-                Some(map.problem(s.p)?.factors(&embed(&z))?.phi)
+                Some(map.problem(s.p)?.factors(&PeriodState::Full.embed(&z))?.phi)
             } else {
                 None
             };
@@ -218,6 +267,7 @@ pub fn run(args: Args) -> crate::Result<()> {
                 &case_from,
                 &args.param,
                 [steps, args.segments],
+                args.period_state.name(),
             )
         };
         if let Err(e) = row() {
@@ -238,6 +288,7 @@ pub fn run(args: Args) -> crate::Result<()> {
         &case_from,
         &args.param,
         [steps, args.segments],
+        args.period_state.name(),
     )?;
     if let Some(p) = &args.plot {
         rows.plot(p, &args.param)?;
@@ -345,13 +396,14 @@ impl Rows {
     /// One row per solution: the parameter, φ and ψ per wheel, the multipliers (re, im;
     /// largest modulus first), stability, the bifurcation labels between it and the previous
     /// solution, and the solution's state z₀ (for `--resume`). `[steps, segments]`: the steps
-    /// per period and the shooting segments.
+    /// per period and the shooting segments; `period_state`: what z₀ holds.
     fn write(
         &self,
         path: &Path,
         case: &crate::simulation::Case,
         param: &str,
         [steps, segments]: [usize; 2],
+        period_state: &str,
     ) -> crate::Result<()> {
         let mut h5 = H5File::new();
         input_attributes(&mut h5, case);
@@ -360,6 +412,7 @@ impl Rows {
         h5.attr_str("", "stop", &self.stop);
         h5.attr_f64("", "steps_per_period", steps as f64);
         h5.attr_f64("", "segments", segments as f64);
+        h5.attr_str("", "period_state", period_state);
         h5.attr_str("", "wheels", &WHEEL_NAMES.join(","));
         let n = self.parameter.len();
         h5.dataset("parameter", &self.parameter, &[n], "the parameter's unit")?;

@@ -118,6 +118,34 @@ impl<'a> RigidRailRun<'a> {
         Ok(run)
     }
 
+    /// Start a run at step `step` (> 0) from displacements `x` and velocities `v` alone: the
+    /// previous step's accelerations Zhai's two-step formula needs are taken equal to this
+    /// step's, ẍ_{n−1} = ẍ(x, ẋ, t_n). That is how a run from static equilibrium starts (its
+    /// first step sets ψ = φ = 0 in [`integrator::advance`], the two-step formula with
+    /// ẍ_{n−1} = ẍ_n); it perturbs the first step's velocity by φ·Δt·(ẍ_n − ẍ_{n−1}) =
+    /// O(Δt²) against a run that carries ẍ_{n−1} on. Only for memoryless force laws: a
+    /// switched wedge face's accelerations read ẍ_{n−1} (through its velocity update) and its
+    /// stick/slip memory, neither of which (x, ẋ) holds; the caller refuses those.
+    #[allow(clippy::too_many_arguments)]
+    pub fn start_at(
+        wagon: &'a Wagon,
+        x: [f64; N_DOF],
+        v: [f64; N_DOF],
+        step: usize,
+        dt_s: f64,
+        speed_m_s: f64,
+        rail_input: Option<RailInput>,
+    ) -> Result<Self, SimulationError> {
+        debug_assert!(
+            !wagon.has_switched_faces(),
+            "start_at needs memoryless forces"
+        );
+        // The memoryless accelerations do not read the previous ones: any value will do.
+        let mut run = Self::resume(wagon, x, v, [0.0; N_DOF], step, dt_s, speed_m_s, rail_input)?;
+        run.a_prev = run.a;
+        Ok(run)
+    }
+
     /// The previous step's accelerations (Zhai's ẍ_{n−1}).
     pub fn a_prev(&self) -> &[f64; N_DOF] {
         &self.a_prev
