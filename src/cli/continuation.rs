@@ -66,6 +66,11 @@ pub struct Args {
     /// integration error (O(Δt²)), without the stiff modes' accelerations that stall the
     /// corrector on the μ_w = 0.2 branch near 3.98 Hz (README, "Periodic responses and
     /// continuation"). It needs memoryless friction (switched wedge faces are refused).
+    /// Measured (μ_w = 0.2 from 4 Hz, Δt = 5e-5 s): at 4 Hz the two orbits agree to 1.2e-5
+    /// scales (φ to 3e-5, |λ|max 0.96056 and 0.96058); `full` stops at 3.9932 Hz,
+    /// `displacements_rates` at 3.9833 Hz with `--step 0.2` and, resumed with `--step
+    /// 0.005`, passes 3.89 Hz, all stable, no fold: its steps shrink to ≈ 1e-4 Hz wherever a
+    /// lightly damped multiplier pair passes near +1 (a harmonic of f meeting a stiff mode).
     #[arg(long, value_enum, default_value_t = StateArg::Full)]
     pub period_state: StateArg,
     /// Periods integrated from static equilibrium before shooting starts (002 §2.3 step 1:
