@@ -60,7 +60,13 @@
 //!   ([`crate::wagon::Wagon::wheel_contact_z_m`]).
 //!
 //! The patch comes from the Hertz coefficient: C_H = (4/3)·E*·√R for a circular contact gives
-//! R = (3C_H/(4E*))², and a = √(R·δ0), δ0 = (F0/C_H)^{2/3}.
+//! R = (3C_H/(4E*))², and a = √(R·δ0), δ0 = (F0/C_H)^{2/3}. By default (`wheel_rail.creep_patch
+//! = "nominal_load"`) it is the patch under the static wheel load F0 = (total weight)/8 for the
+//! whole run. With `"current_load"` it is the patch under each wheel's current load Q (Hertz:
+//! c² = R·δ, δ = (Q/C_H)^{2/3}; Johnson 1985, §4.2), so Kalker's coefficients follow the load as
+//! the patch area does, f11, f22 = G·c²·C_ii ∝ Q^{2/3} and f23 = G·c³·C23 ∝ Q (Kalker 1990,
+//! Appendix E): an unloading wheel loses its creep stiffness faster than its load, one lifted
+//! off has none, whatever the law. The parked patch stiffness stays the nominal one.
 
 use super::Link;
 use crate::contact::creep;
@@ -69,7 +75,7 @@ use crate::contact::geometry_table::ContactTable;
 use crate::wagon::bogie_block::Vec6;
 use crate::wagon::kinematics::Kinematics;
 use crate::wagon::layout;
-use crate::wagon::params::{CreepSaturation, WheelRailParams};
+use crate::wagon::params::{CreepPatch, CreepSaturation, WheelRailParams};
 use nalgebra::Vector3;
 use std::sync::Arc;
 
@@ -106,6 +112,9 @@ pub struct TangentialContact {
     pub friction_coefficient: f64,
     /// FASTSIM's table (a/b = 1), present with `creep_law = "fastsim"`.
     pub fastsim: Option<Arc<FastsimTable>>,
+    /// The static wheel load F0 the coefficients were built at, N, with
+    /// `creep_patch = "current_load"` (module doc); `None`: the patch stays the nominal one.
+    pub patch_load_n: Option<f64>,
 }
 
 /// Kalker's linear creep force of one contact (module doc): the longitudinal and lateral
@@ -118,6 +127,16 @@ struct LinearForce {
 }
 
 impl LinearForce {
+    /// The force on a patch whose c² and c³ are `scale` times the nominal patch's
+    /// ([`TangentialContact::patch_scale`]).
+    fn on_patch(self, scale: (f64, f64)) -> Self {
+        Self {
+            x: scale.0 * self.x,
+            y: scale.0 * self.y,
+            spin: scale.1 * self.spin,
+        }
+    }
+
     /// The resultant's components (F_x, F_y).
     fn total(&self, spin: bool) -> [f64; 2] {
         // Without spin F_y itself (not F_y + 0, which could flip the sign of a zero).
@@ -144,6 +163,10 @@ impl TangentialContact {
         let tread = self.tread_at(k);
         let mut f = if speed_m_s > 0.0 {
             let linear = self.linear_creep_force(k, &m.velocity, speed_m_s, tread);
+            let linear = match self.patch_load_n {
+                Some(_) => linear.on_patch(self.patch_scale(wheel_load_n)),
+                None => linear,
+            };
             let [fx, fy] = self.creep_force(linear, wheel_load_n);
             Vector3::new(fx, fy, 0.0)
         } else {
@@ -281,20 +304,35 @@ impl TangentialContact {
         if speed_m_s <= 0.0 {
             return;
         }
+        let (f11, f22, f23) = match self.patch_load_n {
+            Some(_) => {
+                let (c2, c3) = self.patch_scale(wheel_load_n);
+                (
+                    c2 * self.f11_n,
+                    c2 * self.f22_n,
+                    self.f23_n_m.map(|f| c3 * f),
+                )
+            }
+            None => (self.f11_n, self.f22_n, self.f23_n_m),
+        };
         // The linear law's ratio is 1 without evaluating its force (this is on the hot path).
         let ratio = if self.creep_law == CreepSaturation::KalkerLinear {
             1.0
         } else {
             let v = self.link.relative_velocity(k);
             let linear = self.linear_creep_force(k, &v, speed_m_s, self.tread_at(k));
+            let linear = match self.patch_load_n {
+                Some(_) => linear.on_patch(self.patch_scale(wheel_load_n)),
+                None => linear,
+            };
             self.secant_ratio(linear, wheel_load_n)
         };
         let j = k.point_jacobian(self.link.body, &self.link.point);
-        for (row, coefficient) in [self.f11_n, self.f22_n].into_iter().enumerate() {
+        for (row, coefficient) in [f11, f22].into_iter().enumerate() {
             let jr = j.row(row).transpose();
             add(&(jr * (-ratio * coefficient / speed_m_s)), &jr);
         }
-        if let Some(f23) = self.f23_n_m {
+        if let Some(f23) = f23 {
             // ∂F_y/∂ω_z = −f23·cos γ/V, ω_z = (row z of G)·(φ̇x, φ̇y, φ̇z).
             let (cos_g, _) = contact_angle(self.tread_at(k));
             let g = &k.poses[self.link.body].g;
@@ -302,6 +340,18 @@ impl TangentialContact {
             let jy = j.row(1).transpose();
             add(&(jy * (-ratio * f23 * cos_g / speed_m_s)), &yaw_rate_row);
         }
+    }
+
+    /// (c²/c0², c³/c0³) = ((Q/F0)^{2/3}, Q/F0): the Hertz patch under the wheel's current
+    /// load Q against the nominal one under F0 (module doc; c² = R·δ, δ = (Q/C_H)^{2/3}), so
+    /// the creep forces' coefficients at Q; (0, 0) with the wheel off the rail, (1, 1) without
+    /// `creep_patch = "current_load"`.
+    fn patch_scale(&self, wheel_load_n: f64) -> (f64, f64) {
+        let Some(f0) = self.patch_load_n else {
+            return (1.0, 1.0);
+        };
+        let ratio = (wheel_load_n / f0).max(0.0);
+        (ratio.powf(2.0 / 3.0), ratio)
     }
 
     /// Elastic energy of the stuck patch (parked only; creep forces store none).
@@ -377,6 +427,7 @@ pub fn build(
             creep_law: wr.creep_law,
             friction_coefficient: wr.friction_coefficient.unwrap_or(0.0),
             fastsim: fastsim.clone(),
+            patch_load_n: (wr.creep_patch == CreepPatch::CurrentLoad).then_some(f0_n),
         })
         .collect()
 }
@@ -385,20 +436,29 @@ pub fn build(
 mod tests {
     use crate::wagon::kinematics::Kinematics;
     use crate::wagon::layout::{self, N_DOF};
+    use crate::wagon::params::CreepPatch;
     use crate::wagon::{Wagon, WagonParams};
 
     /// With Kalker's linear law the creep forces are linear in the velocities, so the implicit
     /// step's ∂Q/∂ẋ ([`super::TangentialContact::damping_coupling`]) must be their exact
     /// velocity Jacobian — including the spin's yaw-rate term — on a coned wheelset shifted,
     /// yawed and moving (central differences, exact for a linear map up to rounding: 1e-6
-    /// relative to the largest entry, ≈ f11·e0²/V).
+    /// relative to the largest entry, ≈ f11·e0²/V), on the nominal patch and on the patch of
+    /// the current load (60 kN, not the static ≈ 75 kN: the coefficients scaled).
     #[test]
     fn damping_coupling_is_the_velocity_jacobian_with_spin() {
+        for patch in [CreepPatch::NominalLoad, CreepPatch::CurrentLoad] {
+            damping_coupling_is_the_velocity_jacobian_on(patch);
+        }
+    }
+
+    fn damping_coupling_is_the_velocity_jacobian_on(patch: CreepPatch) {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/sun_cole_2006_wagon.toml");
         let mut p = WagonParams::load(std::path::Path::new(path)).unwrap();
         p.wheel_rail.tread_conicity = 0.05;
         p.wheel_rail.spin_creep = true;
         p.wheel_rail.kalker_c23 = Some(1.5);
+        p.wheel_rail.creep_patch = patch;
         let wagon = Wagon::new(&p).unwrap();
         let ws = 6 * layout::wheelset(0);
         let mut x = [0.0; N_DOF];

@@ -29,7 +29,8 @@ pub use suspension::{
 };
 pub use wedge::{Face1Friction, Face2Friction, WedgeOverride, WedgeParams, WedgeType};
 pub use wheel_rail::{
-    CreepSaturation, RAIL_INCLINATIONS_1_IN, RAIL_PROFILES, WHEEL_PROFILES, WheelRailParams,
+    CreepPatch, CreepSaturation, RAIL_INCLINATIONS_1_IN, RAIL_PROFILES, WHEEL_PROFILES,
+    WheelRailParams,
 };
 
 use crate::error::InputError;

@@ -25,6 +25,12 @@ pub struct WheelRailParams {
     /// default) as in the 001 study, whose wheel has no contact angle.
     #[serde(default)]
     pub spin_creep: bool,
+    /// The contact patch the rolling creep coefficients are taken on: `nominal_load` (the
+    /// default: the Hertz patch under the static wheel load, fixed) or `current_load` (the
+    /// patch under each wheel's current load Q, so f11, f22 ∝ Q^{2/3} and f23 ∝ Q;
+    /// `elements::tangential_contact`).
+    #[serde(default)]
+    pub creep_patch: CreepPatch,
     /// Conicity λ of a coned tread on knife-edge rails (dimensionless, tan of the cone's
     /// half-angle: 0.05 for the 1:20 taper of freight wheels); 0 (the default) is 001's wheel,
     /// whose contact point and rolling radius do not depend on the wheelset's lateral shift.
@@ -66,6 +72,15 @@ pub struct WheelRailParams {
     /// Distance between the wheels' inner faces (back-to-back), m (profiles only).
     #[serde(default)]
     pub flange_back_spacing_m: Option<f64>,
+}
+
+/// The patch of the rolling creep coefficients (`wheel_rail.creep_patch`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CreepPatch {
+    #[default]
+    NominalLoad,
+    CurrentLoad,
 }
 
 /// The creep law of the running simulation (`wheel_rail.creep_law`).
