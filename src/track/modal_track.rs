@@ -62,11 +62,13 @@ impl Track for ModalTrack {
     /// Mode shapes at each X, two consecutive wheels (a wheelset's) in one pass
     /// ([`TrackModel::shape_pair_at`]).
     fn wheel_shapes(&self, xs: &[f64], out: &mut [PointShape]) {
+        // One shape per position: then the chunks below pair up one for one.
+        assert_eq!(xs.len(), out.len(), "one mode shape per wheel position");
         for (xs, out) in xs.chunks(2).zip(out.chunks_mut(2)) {
             match (xs, out) {
                 (&[xa, xb], [a, b]) => self.model.shape_pair_at([xa, xb], [a, b]),
                 (&[x], [a]) => self.model.shape_at(x, a),
-                _ => {}
+                _ => unreachable!("equal-length slices chunk alike"),
             }
         }
     }
