@@ -96,11 +96,6 @@ pub struct ElementState {
     pub adapter_seats: [FrictionMemory; N_WHEELS],
 }
 
-/// Whether no seat has any friction memory (a wagon without slide pairs).
-fn no_seat_friction(seats: &[FrictionMemory; N_WHEELS]) -> bool {
-    seats.iter().all(|s| *s == FrictionMemory::default())
-}
-
 impl ElementState {
     /// Total friction work of all wedge faces, J.
     pub fn wedge_work_j(&self) -> f64 {
@@ -109,7 +104,9 @@ impl ElementState {
 
     /// Whether the run had adapter slide pairs (any seat remembers something).
     pub fn has_adapter_seats(&self) -> bool {
-        !no_seat_friction(&self.adapter_seats)
+        self.adapter_seats
+            .iter()
+            .any(|s| *s != FrictionMemory::default())
     }
 }
 

@@ -162,11 +162,9 @@ impl TangentialContact {
         let m = self.link.motion(k);
         let tread = self.tread_at(k);
         let mut f = if speed_m_s > 0.0 {
-            let linear = self.linear_creep_force(k, &m.velocity, speed_m_s, tread);
-            let linear = match self.patch_load_n {
-                Some(_) => linear.on_patch(self.patch_scale(wheel_load_n)),
-                None => linear,
-            };
+            let linear = self
+                .linear_creep_force(k, &m.velocity, speed_m_s, tread)
+                .on_patch(self.patch_scale(wheel_load_n));
             let [fx, fy] = self.creep_force(linear, wheel_load_n);
             Vector3::new(fx, fy, 0.0)
         } else {
@@ -304,27 +302,21 @@ impl TangentialContact {
         if speed_m_s <= 0.0 {
             return;
         }
-        let (f11, f22, f23) = match self.patch_load_n {
-            Some(_) => {
-                let (c2, c3) = self.patch_scale(wheel_load_n);
-                (
-                    c2 * self.f11_n,
-                    c2 * self.f22_n,
-                    self.f23_n_m.map(|f| c3 * f),
-                )
-            }
-            None => (self.f11_n, self.f22_n, self.f23_n_m),
-        };
+        // On the nominal patch the scale is (1, 1), and 1·f = f exactly.
+        let (c2, c3) = self.patch_scale(wheel_load_n);
+        let (f11, f22, f23) = (
+            c2 * self.f11_n,
+            c2 * self.f22_n,
+            self.f23_n_m.map(|f| c3 * f),
+        );
         // The linear law's ratio is 1 without evaluating its force (this is on the hot path).
         let ratio = if self.creep_law == CreepSaturation::KalkerLinear {
             1.0
         } else {
             let v = self.link.relative_velocity(k);
-            let linear = self.linear_creep_force(k, &v, speed_m_s, self.tread_at(k));
-            let linear = match self.patch_load_n {
-                Some(_) => linear.on_patch(self.patch_scale(wheel_load_n)),
-                None => linear,
-            };
+            let linear = self
+                .linear_creep_force(k, &v, speed_m_s, self.tread_at(k))
+                .on_patch(self.patch_scale(wheel_load_n));
             self.secant_ratio(linear, wheel_load_n)
         };
         let j = k.point_jacobian(self.link.body, &self.link.point);
