@@ -57,22 +57,28 @@ fn largest_rise(e: &[f64]) -> f64 {
 
 #[test]
 fn wedge_damped_free_vibration_loses_energy() {
-    let w = wagon("sun_cole_2006_wagon.toml");
-    // The step `shake` uses: 1e-5 s with the friction linearly implicit (3× the explicit
-    // limit), so this also checks that the stabilisation does not feed energy in.
+    assert_friction_dissipates(&wagon("sun_cole_2006_wagon.toml"), 0.0, "001 eq. 3");
+}
+
+/// A friction-damped free vibration of `w` (0.6 s, bolster 1 also `bolster_lateral_m` to the
+/// side) never gains energy beyond the scheme's own error and loses most of its excess over
+/// the static state. The step `shake` uses: 1e-5 s with the friction linearly implicit (3× the
+/// explicit limit), so this also checks that the stabilisation does not feed energy in. The
+/// discrete energy of a conservative run fluctuates by the integrator's truncation error;
+/// measure it on the same wagon with friction off (no dissipation but Zhai's own numerical
+/// damping) and allow that much, plus rounding on a 1e5 J total energy.
+fn assert_friction_dissipates(w: &Wagon, bolster_lateral_m: f64, name: &str) {
     let dt = 1e-5;
-    let e = free_vibration_energy(&w, 0.6, dt, 0.0);
-    // The discrete energy of a conservative run fluctuates by the integrator's truncation
-    // error; measure it on the same wagon with friction off (no dissipation but Zhai's own
-    // numerical damping) and allow that much, plus rounding on a 1e5 J total energy.
-    let conservative = free_vibration_energy(&w.with_friction_off(), 0.6, dt, 0.0);
+    let e = free_vibration_energy(w, 0.6, dt, bolster_lateral_m);
+    let conservative = free_vibration_energy(&w.with_friction_off(), 0.6, dt, bolster_lateral_m);
     let scheme_error = largest_rise(&conservative) + 1e-9 * e[0].abs();
     let rise = largest_rise(&e);
+    println!("{name}: rise {rise} J, scheme error {scheme_error} J");
     assert!(
         rise <= scheme_error,
-        "energy rose by {rise} J (scheme error {scheme_error} J)"
+        "{name}: energy rose by {rise} J (scheme error {scheme_error} J)"
     );
-    check_excess_above_static(&e, static_energy(&w), scheme_error);
+    check_excess_above_static(&e, static_energy(w), scheme_error);
 }
 
 /// The energy stays above the static state's (by at most the scheme error below it: the
@@ -127,17 +133,7 @@ fn planar_wedge_free_vibration_loses_energy() {
     let wedge = p.wedge.as_mut().unwrap();
     wedge.face1 = wagontrack::wagon::params::Face1Friction::Planar;
     wedge.face2 = wagontrack::wagon::params::Face2Friction::Sliding;
-    let w = Wagon::new(&p).unwrap();
-    let dt = 1e-5;
-    let e = free_vibration_energy(&w, 0.6, dt, 0.005);
-    let conservative = free_vibration_energy(&w.with_friction_off(), 0.6, dt, 0.005);
-    let scheme_error = largest_rise(&conservative) + 1e-9 * e[0].abs();
-    let rise = largest_rise(&e);
-    assert!(
-        rise <= scheme_error,
-        "energy rose by {rise} J (scheme error {scheme_error} J)"
-    );
-    check_excess_above_static(&e, static_energy(&w), scheme_error);
+    assert_friction_dissipates(&Wagon::new(&p).unwrap(), 0.005, "planar face 1");
 }
 
 /// The sech stick–slip law of 000 §2 and the adapter slide pairs (000 §2, Fig. 6) in the same
@@ -187,17 +183,6 @@ fn friction_never_adds_energy_per_law_and_element() {
     for (name, setup) in cases {
         let mut p = base.clone();
         setup(&mut p);
-        let w = Wagon::new(&p).unwrap();
-        let dt = 1e-5;
-        let e = free_vibration_energy(&w, 0.6, dt, 0.005);
-        let conservative = free_vibration_energy(&w.with_friction_off(), 0.6, dt, 0.005);
-        let scheme_error = largest_rise(&conservative) + 1e-9 * e[0].abs();
-        let rise = largest_rise(&e);
-        println!("{name}: rise {rise} J, scheme error {scheme_error} J");
-        assert!(
-            rise <= scheme_error,
-            "{name}: energy rose by {rise} J (scheme error {scheme_error} J)"
-        );
-        check_excess_above_static(&e, static_energy(&w), scheme_error);
+        assert_friction_dissipates(&Wagon::new(&p).unwrap(), 0.005, name);
     }
 }

@@ -391,10 +391,32 @@ impl TrackModel {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::track::TrackParams;
     use std::path::Path;
+
+    /// 001's track (`track_models/sun_cole_2006.toml`).
+    pub(crate) fn model_001() -> TrackModel {
+        let file = format!(
+            "{}/track_models/sun_cole_2006.toml",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        TrackModel::new(&TrackParams::load(Path::new(&file)).unwrap()).unwrap()
+    }
+
+    /// The mode shapes at four wheels of one rail: two bogies of 1.75 m wheelbase, their
+    /// centres 8.1 m apart.
+    pub(crate) fn four_wheel_shapes(model: &TrackModel) -> Vec<PointShape> {
+        [30.0, 31.75, 38.1, 39.85]
+            .iter()
+            .map(|&x| {
+                let mut s = model.point_shape();
+                model.shape_at(x, &mut s);
+                s
+            })
+            .collect()
+    }
 
     /// A rail's vertical loads added together are the one-at-a-time sums to the bit (onto
     /// entries already loaded): four
@@ -402,19 +424,8 @@ mod tests {
     /// the other rail's entries stay untouched.
     #[test]
     fn vertical_point_loads_together_are_the_single_ones() {
-        let file = format!(
-            "{}/track_models/sun_cole_2006.toml",
-            env!("CARGO_MANIFEST_DIR")
-        );
-        let model = TrackModel::new(&TrackParams::load(Path::new(&file)).unwrap()).unwrap();
-        let shapes: Vec<PointShape> = [30.0, 31.75, 38.1, 39.85]
-            .iter()
-            .map(|&x| {
-                let mut s = model.point_shape();
-                model.shape_at(x, &mut s);
-                s
-            })
-            .collect();
+        let model = model_001();
+        let shapes = four_wheel_shapes(&model);
         for fz in [
             [-61e3, -60.5e3, -59.9e3, -62.2e3],
             [-61e3, 0.0, -59.9e3, -62.2e3],

@@ -283,6 +283,7 @@ impl TrackStepper {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::track::model::tests::{four_wheel_shapes, model_001};
     use crate::track::{Rail, TrackParams};
     use std::path::Path;
 
@@ -292,20 +293,9 @@ mod tests {
     /// under a load at b, read at a: exact for n_m < N_s, to round-off).
     #[test]
     fn pairwise_compliances_are_the_single_ones() {
-        let file = format!(
-            "{}/track_models/sun_cole_2006.toml",
-            env!("CARGO_MANIFEST_DIR")
-        );
-        let model = TrackModel::new(&TrackParams::load(Path::new(&file)).unwrap()).unwrap();
+        let model = model_001();
         let mut stepper = TrackStepper::new(&model, 1e-4).unwrap();
-        let shapes: Vec<PointShape> = [30.0, 31.75, 38.1, 39.85]
-            .iter()
-            .map(|&x| {
-                let mut s = model.point_shape();
-                model.shape_at(x, &mut s);
-                s
-            })
-            .collect();
+        let shapes = four_wheel_shapes(&model);
         for count in [4, 3] {
             let points: Vec<&PointShape> = shapes[..count].iter().collect();
             let mut seen = vec![vec![0; count]; count];
